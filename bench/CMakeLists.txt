@@ -1,0 +1,1 @@
+# bench/: benchmarks with reproducible commands (see README "Benchmarks").

@@ -1,0 +1,6 @@
+# The dynamics engine, one directory per pipeline stage:
+#   lang/  model text -> syntax tree        graph/  syntax tree -> bond graph -> System
+#   dae/   System analysis, residual+Jacobian solve/  IDA integration, initialisation, events
+#   sinks/ results (CSV, IPC)                multibody/ mesh mass properties, builtins
+#   plot/  PNG plots of results              cli/   the `bondsim` program
+add_subdirectory(dae)

@@ -1,0 +1,6 @@
+# The visualizer, one directory per pipeline stage:
+#   script/  scene-script text -> syntax -> Scene      scene/  scene tree, kinematics, probes
+#   mesh/    primitives, part loading (assimp)         render/ OSMesa + OpenGL, camera
+#   image/   PNG encoding (libpng), off the render thread
+#   partgen/ the program that generates the project's part meshes (models/parts/)
+#   cli/     the `bondsim-visual` program

@@ -1,0 +1,61 @@
+#pragma once
+// The scene tree the visualizer builds from a script (script/ -> scene/), and the only
+// thing the renderer (render/) and the probe queries see.  It is constant once built;
+// a pose (joint values) is the mutable state, kept apart (see kinematics.h).
+//
+// Units: millimetres and degrees in the script; the scene stores millimetres and
+// radians.  Frames: the viewer frame has x right, y up, z out of the screen; the
+// system (model) frame is placed in it by Scene::system.
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace bondsim::visual {
+
+// A triangle mesh with per-vertex normals, in the frame of the body that owns it.
+struct Mesh {
+  std::vector<Eigen::Vector3f> positions;  // mm
+  std::vector<Eigen::Vector3f> normals;    // unit, one per position
+  std::vector<std::uint32_t> indices;      // 3 per triangle, counter-clockwise outside
+  std::size_t triangle_count() const { return indices.size() / 3; }
+};
+
+enum class JointType { Revolute, Prismatic };
+
+struct Joint {
+  int index = 0;                 // 1-based, as in the script
+  Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();  // frame k in frame k-1 at zero pose
+  JointType type = JointType::Revolute;
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           // unit, in frame k
+  double initial = 0.0;          // rad or mm
+  double limit = 0.0;            // |q| <= limit; 0 = no limit given
+};
+
+// Body 0 is the system's base; body k (k >= 1) is moved by joint k.
+struct Body {
+  int index = 0;
+  std::string name;              // "ABB_IRB1600_12#3"
+  std::vector<Mesh> meshes;      // already in the body frame (composite transforms applied)
+  Eigen::Vector3f color{0.8f, 0.8f, 0.8f};  // clamped to 0..1
+  bool rendered = false;         // a Render statement names this body
+};
+
+struct Probe {
+  std::string name;              // "Point1"
+  int body = 0;                  // body the point is fixed in
+  Eigen::Isometry3d local = Eigen::Isometry3d::Identity();  // point frame in that body
+  int refer = 0;                 // body whose frame the coordinates are reported in
+};
+
+struct Scene {
+  std::string system_name;       // "ABB_IRB1600_12"
+  std::string source_file;       // the script it came from
+  Eigen::Isometry3d system = Eigen::Isometry3d::Identity();  // model frame in viewer frame
+  std::vector<Joint> joints;     // joints[k-1] is joint k; chain order
+  std::vector<Body> bodies;      // bodies[k] is body k; size == joints.size() + 1
+  std::vector<Probe> probes;
+};
+
+}  // namespace bondsim::visual
