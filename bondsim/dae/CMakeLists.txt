@@ -3,5 +3,5 @@
 add_library(bondsim_dae
   expr.cpp
 )
-target_include_directories(bondsim_dae PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(bondsim_dae PUBLIC ${PROJECT_SOURCE_DIR})
 bondsim_defaults(bondsim_dae)

@@ -1,6 +1,7 @@
-#include "dae/expr.h"
+#include "bondsim/dae/expr.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 

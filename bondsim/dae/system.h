@@ -14,7 +14,7 @@
 #include <variant>
 #include <vector>
 
-#include "dae/expr.h"
+#include "bondsim/dae/expr.h"
 
 namespace bondsim::dae {
 
