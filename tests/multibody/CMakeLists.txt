@@ -1,0 +1,16 @@
+# tests/multibody/: the multibody library and the paper's models (issue 4).
+
+# Independent reference solutions (header-only, tests/support/) proved by their own tests:
+# recursive Newton-Euler vs Lagrange, the Eq. 3 trajectory, the exact pinned rod, the
+# double pendulum, the torque-free rigid body.  No engine code is linked on purpose.
+add_executable(test_multibody_reference
+  test_ref_rigid_chain.cpp
+  test_ref_irb1600_eq3.cpp
+  test_ref_pinned_rod.cpp
+  test_ref_double_pendulum.cpp
+  test_ref_free_rigid_body.cpp
+)
+target_include_directories(test_multibody_reference PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_multibody_reference PRIVATE Eigen3::Eigen Boost::headers GTest::gtest_main)
+bondsim_defaults(test_multibody_reference)
+gtest_discover_tests(test_multibody_reference DISCOVERY_TIMEOUT 60)
