@@ -1,2 +1,17 @@
 # ipc/: the co-simulation protocol (protocol/) beside its two transports
 # (fifo/: POSIX named pipes, tcp/: TCP), both on Boost.Asio.
+#   protocol/  messages <-> bytes, handshake rules (pure, no I/O)
+#   transport/ byte streams with deadlines on Boost.Asio, framing into messages
+#   fifo/      the FIFO pair: private directory, stale detection, open order
+#   tcp/       listen/connect, TCP_NODELAY, addresses, tokens
+#   session/   Server (visualizer side) and Client (dynamics side)
+add_library(bondsim_ipc
+  protocol/messages.cpp
+  protocol/wire.cpp
+  protocol/encode.cpp
+  protocol/decode.cpp
+  protocol/handshake.cpp
+)
+target_include_directories(bondsim_ipc PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bondsim_ipc PUBLIC Boost::headers Threads::Threads)
+bondsim_defaults(bondsim_ipc)

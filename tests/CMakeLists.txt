@@ -2,3 +2,4 @@
 # Tests that need ../shared (the real CAD meshes) skip cleanly when it is absent.
 set(BONDSIM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared folder beside the clone")
 add_subdirectory(multibody)
+add_subdirectory(ipc)
