@@ -3,3 +3,4 @@
 set(BONDSIM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared folder beside the clone")
 add_subdirectory(multibody)
 add_subdirectory(ipc)
+add_subdirectory(render)

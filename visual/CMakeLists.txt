@@ -4,3 +4,5 @@
 #   image/   PNG encoding (libpng), off the render thread
 #   partgen/ the program that generates the project's part meshes (models/parts/)
 #   cli/     the `bondsim-visual` program
+add_subdirectory(image)
+add_subdirectory(render)

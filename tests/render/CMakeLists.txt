@@ -1,0 +1,16 @@
+# Tests of the renderer (visual/render/) and the PNG side (visual/image/); one file per
+# stage.  Each is a few seconds at most (small images).
+function(bondsim_render_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE bondsim_visual_render GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  bondsim_defaults(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+bondsim_render_test(test_png_codec)
+bondsim_render_test(test_atomic_file)
+bondsim_render_test(test_frame_writer)
+bondsim_render_test(test_renderer_projection)
+bondsim_render_test(test_trajectory_csv)
+bondsim_render_test(test_frame_schedule)

@@ -1,0 +1,26 @@
+#pragma once
+// What a Renderer is set up with: fixed for its lifetime (image size, anti-aliasing,
+// background, culling, floor grid).  The camera and the poses change per frame.
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "visual/render/floor_grid.h"
+
+namespace bondsim::visual {
+
+struct RenderOptions {
+  int width = 640;
+  int height = 480;
+  // Multisample anti-aliasing: samples per pixel, 1 = off.  llvmpipe offers 4.
+  int samples = 4;
+  Eigen::Vector3f background{0.32f, 0.34f, 0.43f};
+  // Skips triangles facing away (meshes are counter-clockwise outside); measured to
+  // about double the frame rate on llvmpipe.  Turn off for meshes with bad winding.
+  bool cull_back_faces = true;
+  std::optional<FloorGrid> floor_grid;
+  // See allocator_tuning.h.
+  bool keep_freed_memory = true;
+};
+
+}  // namespace bondsim::visual

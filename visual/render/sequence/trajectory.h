@@ -1,0 +1,29 @@
+#pragma once
+// A joint trajectory sampled in time (from the dynamics' CSV output) and the frame
+// schedule of a rendered sequence: frame k shows time k / fps, for k = 0 ..
+// floor(T * fps) with T the last sample time; between samples joint values are
+// interpolated linearly, before the first and after the last they are held.
+
+#include <cstddef>
+#include <vector>
+
+namespace bondsim::visual {
+
+struct Trajectory {
+  std::vector<double> times_s;              // non-decreasing
+  std::vector<std::vector<double>> values;  // values[row][joint]: rad or mm, joint 1 first
+  std::size_t joint_count() const { return values.empty() ? 0 : values.front().size(); }
+
+  // Joint values at time t (s).  Where times repeat (an event), the last row at that
+  // time wins from then on.  Precondition: at least one row.
+  std::vector<double> at(double t) const;
+  double end_time() const { return times_s.back(); }
+};
+
+// Frames of a sequence at `fps` up to `end_time_s`: floor(end * fps) + 1 (frame 0 at
+// t = 0).  A product like 25 s * 25 fps that lands on an integer up to rounding counts
+// as that integer.  Throws std::invalid_argument for fps <= 0 or a negative end time.
+std::size_t frame_count(double end_time_s, double fps);
+inline double frame_time(std::size_t k, double fps) { return static_cast<double>(k) / fps; }
+
+}  // namespace bondsim::visual
