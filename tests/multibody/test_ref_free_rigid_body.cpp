@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "tests/support/free_rigid_body.h"
 #include "tests/support/ode_rk4.h"
@@ -24,13 +25,20 @@ TEST(ReferenceFreeRigidBody, RungeKuttaMatchesEllipticClosedForm) {
   // Both regimes: L^2 > 2 E I2 (nutation about axis 3) and L^2 < 2 E I2 (about axis 1).
   for (auto [w1, w3] : {std::pair{1.0, 2.0}, std::pair{3.0, 0.5}, std::pair{2.0, 1.2}}) {
     const bt::EulerElliptic exact(I1, I2, I3, w1, w3);
-    bt::OdeState y = bt::FreeRigidBody::pack({w1, 0.0, w3}, Eigen::Matrix3d::Identity());
-    for (double t = 0.5; t <= 10.0; t += 0.5) {
-      const auto r = bt::rk4_richardson(b.rhs(), 0.0, y, t, static_cast<std::size_t>(t * 2000));
-      ASSERT_LT(r.error, 1e-11);
+    const bt::OdeState y0 = bt::FreeRigidBody::pack({w1, 0.0, w3}, Eigen::Matrix3d::Identity());
+    // Every 0.5 s over 10 s, with steps of 1e-3 s and 5e-4 s: their difference / 15 is
+    // the Richardson estimate of the finer run's error.
+    std::vector<Eigen::Vector3d> coarse, fine;
+    bt::rk4_sample(b.rhs(), 0.0, y0, 0.5, 20, 500,
+                   [&](double, const bt::OdeState& y) { coarse.push_back(bt::FreeRigidBody::omega(y)); });
+    bt::rk4_sample(b.rhs(), 0.0, y0, 0.5, 20, 1000,
+                   [&](double, const bt::OdeState& y) { fine.push_back(bt::FreeRigidBody::omega(y)); });
+    for (std::size_t k = 0; k < fine.size(); ++k) {
+      const double t = 0.5 * static_cast<double>(k);
+      ASSERT_LT((fine[k] - coarse[k]).lpNorm<Eigen::Infinity>() / 15.0, 1e-11);
       // Boost's Jacobi elliptic functions are accurate to a few ulp; the RK4 error is
       // bounded above; 1e-10 rad/s on O(1) rad/s.
-      EXPECT_LT((bt::FreeRigidBody::omega(r.value) - exact.omega(t)).lpNorm<Eigen::Infinity>(), 1e-10)
+      EXPECT_LT((fine[k] - exact.omega(t)).lpNorm<Eigen::Infinity>(), 1e-10)
           << "w1 " << w1 << " w3 " << w3 << " t " << t;
     }
   }
@@ -40,10 +48,10 @@ TEST(ReferenceFreeRigidBody, ConservesEnergyMomentumAndOrthonormality) {
   const bt::FreeRigidBody b = body(0.4, 1.1, 1.7);
   const Eigen::Vector3d w0(0.3, 5.0, -0.2);
   const bt::OdeState y0 = bt::FreeRigidBody::pack(w0, Eigen::Matrix3d::Identity());
-  const auto r = bt::rk4_richardson(b.rhs(), 0.0, y0, 10.0, 100000);
+  const auto r = bt::rk4_richardson(b.rhs(), 0.0, y0, 10.0, 40000);
   const Eigen::Vector3d w = bt::FreeRigidBody::omega(r.value);
   const Eigen::Matrix3d R = bt::FreeRigidBody::rotation(r.value);
-  // RK4 with 1e-4 s steps on rates of O(5) rad/s: each invariant drifts by < 1e-10 of
+  // RK4 with 2.5e-4 s steps on rates of O(5) rad/s: each invariant drifts by < 1e-10 of
   // its size over 10 s (measured ~1e-13), and RK4 does not preserve them exactly, so
   // this is a real check of the right-hand side, not an identity.
   EXPECT_NEAR(b.energy(w), b.energy(w0), 1e-10 * b.energy(w0));
