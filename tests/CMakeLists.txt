@@ -4,3 +4,4 @@ set(BONDSIM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared 
 add_subdirectory(multibody)
 add_subdirectory(ipc)
 add_subdirectory(render)
+add_subdirectory(dae)

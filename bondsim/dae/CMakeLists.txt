@@ -2,6 +2,15 @@
 # structure, index reduction, compiled residual and Jacobian).
 add_library(bondsim_dae
   expr.cpp
+  derivative.cpp
+  substitute.cpp
+  alias.cpp
+  matching.cpp
+  structure.cpp
+  pantelides.cpp
+  analysis.cpp
+  tape.cpp
+  compiled.cpp
 )
 target_include_directories(bondsim_dae PUBLIC ${PROJECT_SOURCE_DIR})
 bondsim_defaults(bondsim_dae)

@@ -1,0 +1,88 @@
+#include "bondsim/dae/structure.h"
+
+#include "bondsim/dae/diagnostic.h"
+
+namespace bondsim::dae {
+
+namespace {
+
+constexpr std::size_t kMaxListed = 24;
+
+std::string location(const SourceLoc& w) {
+  if (w.file.empty()) return "";
+  std::string s = w.file + ":";
+  if (w.line > 0) {
+    s += std::to_string(w.line) + ":";
+    if (w.column > 0) s += std::to_string(w.column) + ":";
+  }
+  return s + " ";
+}
+
+std::string names(const std::vector<std::uint32_t>& cols, const std::vector<UnknownInfo>& u) {
+  std::string s;
+  for (std::size_t i = 0; i < cols.size(); ++i) {
+    if (i == kMaxListed) return s + ", ... (" + std::to_string(cols.size()) + " in all)";
+    if (i) s += ", ";
+    s += u[cols[i]].name;
+  }
+  return s.empty() ? "none" : s;
+}
+
+void list_equations(const std::vector<std::uint32_t>& rows, const Bipartite& g,
+                    const std::vector<EquationInfo>& eqs, std::vector<std::string>& notes) {
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (i == kMaxListed) {
+      notes.push_back("... and " + std::to_string(rows.size() - kMaxListed) + " more equations");
+      return;
+    }
+    const EquationInfo& e = eqs[rows[i]];
+    std::string n = location(e.where) + "equation of " + e.origin + ": " + e.text;
+    if (g.row_cols[rows[i]].empty()) n += "  (no unknown left in it: redundant or contradictory)";
+    notes.push_back(std::move(n));
+  }
+}
+
+SourceLoc first_location(const std::vector<std::uint32_t>& rows,
+                         const std::vector<EquationInfo>& eqs) {
+  for (std::uint32_t r : rows)
+    if (!eqs[r].where.file.empty()) return eqs[r].where;
+  return rows.empty() ? SourceLoc{} : eqs[rows.front()].where;
+}
+
+}  // namespace
+
+Matching check_structure(const Bipartite& g, const std::vector<EquationInfo>& eqs,
+                         const std::vector<UnknownInfo>& unknowns) {
+  Matching m = maximum_matching(g);
+  if (m.perfect()) return m;
+  const SingularParts p = singular_parts(g, m);
+  std::vector<std::string> notes;
+  std::string message = "structurally singular system (" + std::to_string(g.rows) +
+                        " equations, " + std::to_string(g.cols) + " unknowns): ";
+  SourceLoc where;
+  if (!p.over_rows.empty()) {
+    message += std::to_string(p.over_rows.size()) + " equations constrain only " +
+               std::to_string(p.over_cols.size()) + " unknowns (" + names(p.over_cols, unknowns) +
+               ")";
+    where = first_location(p.over_rows, eqs);
+    notes.push_back("over-determined equations:");
+    list_equations(p.over_rows, g, eqs, notes);
+  }
+  if (!p.under_cols.empty()) {
+    if (!p.over_rows.empty()) message += "; and ";
+    message += "unknowns not determined by any equation: " + names(p.unmatched_cols, unknowns);
+    if (p.over_rows.empty()) {
+      where = first_location(p.under_rows, eqs);
+      if (where.file.empty() && !p.unmatched_cols.empty())
+        where = unknowns[p.unmatched_cols.front()].where;
+    }
+    notes.push_back("under-determined part: " + std::to_string(p.under_rows.size()) +
+                    " equations for " + std::to_string(p.under_cols.size()) + " unknowns (" +
+                    names(p.under_cols, unknowns) + ")");
+    list_equations(p.under_rows, g, eqs, notes);
+  }
+  message += ", expected one equation for each unknown in every part of the model";
+  throw ModelError(where, message, notes);
+}
+
+}  // namespace bondsim::dae

@@ -1,0 +1,61 @@
+#pragma once
+// A compiled expression DAG: a linear list of instructions over a flat array of slots,
+// evaluated in one pass without recursion or allocation.  Hash-consing makes every
+// shared sub-expression one instruction, and the pool's append-only numbering (operands
+// are always older than their users) is already a topological order.
+//
+// Relations listed in `modes` are not computed: they load the solver's current truth
+// value for that relation (the event mode), so a residual stays smooth between events.
+
+#include <cstdint>
+#include <span>
+#include <unordered_map>
+#include <vector>
+
+#include "bondsim/dae/expr.h"
+
+namespace bondsim::dae {
+
+// Where a tape reads its leaves from.
+struct EvalPoint {
+  double t = 0.0;
+  const double* y = nullptr;
+  const double* yp = nullptr;
+  const double* u = nullptr;      // inputs
+  const double* modes = nullptr;  // event modes, 1.0 true / 0.0 false
+};
+
+using ModeMap = std::unordered_map<ExprId, std::uint32_t>;
+
+class Tape {
+ public:
+  enum class Code : std::uint8_t {
+    Var, Der, Input, Time, Mode,
+    Add, Sub, Mul, Div, Pow, Neg,
+    Sqrt, Exp, Log, Sin, Cos, Tan, Asin, Acos, Atan, Atan2, Sinh, Cosh, Tanh, Abs, Sign,
+    Min, Max, Lt, Le, Gt, Ge, And, Or, Not, Select,
+  };
+  struct Instr {
+    Code code;
+    std::uint32_t dst, a, b, c;
+  };
+
+  Tape() = default;
+  Tape(const ExprPool& pool, std::span<const ExprId> roots, const ModeMap& modes = {});
+
+  // A slot array with the constants in place; one per concurrent evaluation.
+  std::vector<double> workspace() const { return constants_; }
+  void run(const EvalPoint& at, double* slots) const;
+
+  // Slot of each root, in the order given to the constructor.
+  const std::vector<std::uint32_t>& root_slots() const { return roots_; }
+  std::size_t instructions() const { return code_.size(); }
+  std::size_t slots() const { return constants_.size(); }
+
+ private:
+  std::vector<Instr> code_;
+  std::vector<double> constants_;  // initial slot values: constants, zeros elsewhere
+  std::vector<std::uint32_t> roots_;
+};
+
+}  // namespace bondsim::dae
