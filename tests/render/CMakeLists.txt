@@ -5,7 +5,9 @@ function(bondsim_render_test name)
   target_link_libraries(${name} PRIVATE bondsim_visual_render GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   bondsim_defaults(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # Only matters in the sanitizer build: see lsan.supp.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endfunction()
 
 bondsim_render_test(test_png_codec)

@@ -185,12 +185,13 @@ TEST(Renderer, FloorGridIsDrawnBelowTheScene) {
   options.height = 240;
   const bv::SceneBounds bounds(scene);
   const Eigen::AlignedBox3d box = bounds.at(p);
+  options.show_floor_grid = true;
   options.floor_grid = bv::floor_grid_below(box);
   bv::Renderer renderer(scene, options);
   const bv::Camera camera = oblique_camera(scene, p, 320, 240);
   const bv::Image image = renderer.render(p, camera);
   // A grid corner far from the bodies is the grid's colour (lines are unlit).
-  const bv::FloorGrid& g = *options.floor_grid;
+  const bv::FloorGrid& g = options.floor_grid;
   // The far corner (the camera is on the +x, +z side), half a step along the last line.
   const Eigen::Vector3d corner(g.center_xz.x() - g.half_size_mm, g.y_mm, g.center_xz.y() - g.half_size_mm);
   const Eigen::Vector3d inward = corner + Eigen::Vector3d(g.spacing_mm * 0.5, 0, 0);

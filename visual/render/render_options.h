@@ -3,7 +3,6 @@
 // background, culling, floor grid).  The camera and the poses change per frame.
 
 #include <Eigen/Core>
-#include <optional>
 
 #include "visual/render/floor_grid.h"
 
@@ -18,7 +17,10 @@ struct RenderOptions {
   // Skips triangles facing away (meshes are counter-clockwise outside); measured to
   // about double the frame rate on llvmpipe.  Turn off for meshes with bad winding.
   bool cull_back_faces = true;
-  std::optional<FloorGrid> floor_grid;
+  // (A flag beside a value rather than std::optional: GCC 12 reports false
+  // maybe-uninitialized warnings when copying an empty optional of it under ASan.)
+  bool show_floor_grid = false;
+  FloorGrid floor_grid;
   // See allocator_tuning.h.
   bool keep_freed_memory = true;
 };

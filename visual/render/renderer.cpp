@@ -95,7 +95,7 @@ Renderer::Renderer(const Scene& scene, RenderOptions options) {
   s.lit_location = glGetUniformLocation(s.program.get(), "lit");
 
   upload_meshes(s, scene);
-  if (s.options.floor_grid) upload_grid(s, *s.options.floor_grid);
+  if (s.options.show_floor_grid) upload_grid(s, s.options.floor_grid);
   make_framebuffers(s);
 
   // The projection flips y (renderer.cpp, render_into), so GL's bottom row holds the
@@ -256,7 +256,7 @@ void Renderer::render_into(std::span<const Eigen::Isometry3d> body_poses, const 
   if (s.grid_vertex_count > 0) {
     const Eigen::Matrix4f view_f = to_float(view);
     glUniformMatrix4fv(s.model_view_location, 1, GL_FALSE, view_f.data());
-    glUniform3fv(s.color_location, 1, s.options.floor_grid->color.data());
+    glUniform3fv(s.color_location, 1, s.options.floor_grid.color.data());
     glUniform1i(s.lit_location, 0);
     glBindVertexArray(s.grid_array.get());
     glDrawArrays(GL_LINES, 0, s.grid_vertex_count);
