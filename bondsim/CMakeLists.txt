@@ -4,3 +4,5 @@
 #   sinks/ results (CSV, IPC)                multibody/ mesh mass properties, builtins
 #   plot/  PNG plots of results              cli/   the `bondsim` program
 add_subdirectory(dae)
+add_subdirectory(lang)
+add_subdirectory(graph)

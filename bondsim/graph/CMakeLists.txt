@@ -1,0 +1,17 @@
+# graph/: elaboration of a parsed model into its bond graph and dae::System.
+add_library(bondsim_graph
+  builtins.cpp
+  connect.cpp
+  element_args.cpp
+  equations.cpp
+  evaluate.cpp
+  functions.cpp
+  instantiate.cpp
+  load_model.cpp
+  ports.cpp
+  time_derivative.cpp
+  value.cpp
+)
+target_include_directories(bondsim_graph PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bondsim_graph PUBLIC bondsim_lang bondsim_dae)
+bondsim_defaults(bondsim_graph)
