@@ -6,3 +6,4 @@
 add_subdirectory(dae)
 add_subdirectory(lang)
 add_subdirectory(graph)
+add_subdirectory(multibody)

@@ -4,6 +4,8 @@ set(BONDSIM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared 
 add_subdirectory(multibody)
 add_subdirectory(ipc)
 add_subdirectory(render)
+add_subdirectory(meshfile)
+add_subdirectory(partgen)
 add_subdirectory(dae)
 add_subdirectory(lang)
 add_subdirectory(graph)

@@ -6,3 +6,5 @@
 #   cli/     the `bondsim-visual` program
 add_subdirectory(image)
 add_subdirectory(render)
+add_subdirectory(meshfile)
+add_subdirectory(partgen)

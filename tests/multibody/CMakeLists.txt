@@ -14,3 +14,11 @@ target_include_directories(test_multibody_reference PRIVATE ${PROJECT_SOURCE_DIR
 target_link_libraries(test_multibody_reference PRIVATE Eigen3::Eigen Boost::headers GTest::gtest_main)
 bondsim_defaults(test_multibody_reference)
 gtest_discover_tests(test_multibody_reference DISCOVERY_TIMEOUT 60)
+
+# Mesh mass properties (bondsim_multibody): the closedness check and the divergence-
+# theorem integrals against closed-form solids.
+add_executable(test_mesh_mass_properties test_mesh_topology.cpp test_mesh_mass_properties.cpp)
+target_include_directories(test_mesh_mass_properties PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_mesh_mass_properties PRIVATE bondsim_multibody GTest::gtest_main)
+bondsim_defaults(test_mesh_mass_properties)
+gtest_discover_tests(test_mesh_mass_properties DISCOVERY_TIMEOUT 60)
