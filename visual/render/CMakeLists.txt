@@ -10,7 +10,8 @@ add_library(bondsim_visual_render STATIC
   floor_grid.cpp
   renderer.cpp
   sequence/trajectory.cpp
-  sequence/trajectory_csv.cpp)
+  sequence/trajectory_csv.cpp
+  sequence/frame_sequence.cpp)
 target_include_directories(bondsim_visual_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bondsim_visual_render PUBLIC bondsim_visual_image Eigen3::Eigen PkgConfig::OSMESA)
 bondsim_defaults(bondsim_visual_render)

@@ -25,8 +25,7 @@ class Reporter {
  public:
   explicit Reporter(const std::string& file) : file_(file) {}
   [[noreturn]] void fail(std::size_t line, std::size_t column, const std::string& message) const {
-    throw TrajectoryCsvError(file_ + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                             ": error: " + message);
+    throw TrajectoryCsvError(file_, line, column, message);
   }
 
  private:
@@ -186,10 +185,10 @@ Trajectory parse_trajectory_csv(std::string_view text, const std::string& file_n
 
 Trajectory load_trajectory_csv(const std::filesystem::path& path, std::span<const JointType> joints) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw TrajectoryCsvError(path.string() + ":1:1: error: cannot open the file, expected a readable CSV");
+  if (!in) throw TrajectoryCsvError(path.string(), 1, 1, "cannot open the file, expected a readable CSV");
   std::ostringstream content;
   content << in.rdbuf();
-  if (in.bad()) throw TrajectoryCsvError(path.string() + ":1:1: error: read failed, expected a readable CSV");
+  if (in.bad()) throw TrajectoryCsvError(path.string(), 1, 1, "read failed, expected a readable CSV");
   return parse_trajectory_csv(content.str(), path.string(), joints);
 }
 

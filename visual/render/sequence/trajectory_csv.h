@@ -21,8 +21,18 @@
 
 namespace bondsim::visual {
 
+// what() is the whole "FILE:LINE:COL: error: ..." line; the parts are kept for callers
+// that print diagnostics their own way.
 struct TrajectoryCsvError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  TrajectoryCsvError(std::string file_name, std::size_t line_number, std::size_t column_number,
+                     std::string text)
+      : std::runtime_error(file_name + ":" + std::to_string(line_number) + ":" +
+                           std::to_string(column_number) + ": error: " + text),
+        file(std::move(file_name)), line(line_number), column(column_number), message(std::move(text)) {}
+  std::string file;
+  std::size_t line;
+  std::size_t column;
+  std::string message;  // "<what was found>, expected <what>"
 };
 
 // `joints` gives the type of joint 1, 2, ... (the scene's); values come back in the
