@@ -30,7 +30,8 @@ struct Joint {
   JointType type = JointType::Revolute;
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           // unit, in frame k
   double initial = 0.0;          // rad or mm
-  double limit = 0.0;            // |q| <= limit; 0 = no limit given
+  double limit = 0.0;            // |q| <= limit; 0 = no limit given (the script's
+                                 // `maximum` values must be > 0, so 0 is never a limit)
 };
 
 // Body 0 is the system's base; body k (k >= 1) is moved by joint k.
@@ -39,7 +40,8 @@ struct Body {
   std::string name;              // "ABB_IRB1600_12#3"
   std::vector<Mesh> meshes;      // already in the body frame (composite transforms applied)
   Eigen::Vector3f color{0.8f, 0.8f, 0.8f};  // clamped to 0..1
-  bool rendered = false;         // a Render statement names this body
+  bool rendered = false;         // a Render statement names this body; only rendered
+                                 // bodies are drawn (as in the paper's BondSimVisual)
 };
 
 struct Probe {
@@ -49,6 +51,14 @@ struct Probe {
   int refer = 0;                 // body whose frame the coordinates are reported in
 };
 
+// Where a Part statement's mesh came from; informational (`bondsim-visual check`).
+struct PartFile {
+  std::string name;              // as in the script: "Base"
+  std::string path;              // the file found on the part search path
+  double scale = 1.0;            // the script's `scale` (file units -> mm)
+  std::size_t triangles = 0;
+};
+
 struct Scene {
   std::string system_name;       // "ABB_IRB1600_12"
   std::string source_file;       // the script it came from
@@ -56,6 +66,9 @@ struct Scene {
   std::vector<Joint> joints;     // joints[k-1] is joint k; chain order
   std::vector<Body> bodies;      // bodies[k] is body k; size == joints.size() + 1
   std::vector<Probe> probes;
+  // Added by the script front end (visual-core); the renderer may ignore both.
+  std::vector<PartFile> parts;   // one per Part statement, in script order
+  std::vector<std::string> warnings;  // "FILE:LINE:COL: warning: ..." found while building
 };
 
 }  // namespace bondsim::visual

@@ -1,0 +1,176 @@
+// The `bondsim-visual` program itself, run as a user runs it: check and probe on the
+// paper's scripts, probe values against the DH reference, warnings, error text with
+// FILE:LINE:COL and exit codes (0 ok, 1 bad script or input, 2 bad usage).
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <numbers>
+#include <regex>
+#include <sstream>
+#include <sys/wait.h>
+
+#include "tests/support/irb1600_dh.h"
+#include "tests/visual/script_files.h"
+#include "tests/visual/temp_dir.h"
+
+namespace bt = bondsim::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+Outcome run(const std::vector<std::string>& args, const std::string& env = "BONDSIM_PARTS=") {
+  bt::TempDir io;
+  std::string cmd = env + " " + quoted(BONDSIM_VISUAL_EXE);
+  for (const auto& a : args) cmd += " " + quoted(a);
+  cmd += " >" + quoted((io.path() / "out").string()) + " 2>" + quoted((io.path() / "err").string());
+  const int status = std::system(cmd.c_str());
+  Outcome r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = bt::read_text(io.path() / "out");
+  r.err = bt::read_text(io.path() / "err");
+  return r;
+}
+
+std::string script(const std::string& name) { return bt::paper_script(name).string(); }
+
+Eigen::Vector3d parse_probe_line(const std::string& line, std::string& name) {
+  std::istringstream in(line);
+  Eigen::Vector3d v;
+  in >> name >> v.x() >> v.y() >> v.z();
+  return v;
+}
+
+}  // namespace
+
+TEST(Cli, ProbeV1AtAPose) {
+  const Outcome r = run({"probe", script("impact_pendulum_v1.scn"), "--pose", "-10"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  // 1000 sin 10 deg = 173.648177666930, 1000 cos 10 deg = 984.807753012208.
+  EXPECT_EQ(r.out, "Point1 173.648177667 984.807753012 0.000000000\n");
+  EXPECT_EQ(r.err, "");
+}
+
+TEST(Cli, ProbeIrb1600DefaultPoseIsTheInitialPose) {
+  const Outcome r = run({"probe", script("abb_irb1600_12.scn")});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, "Point1 815.000000000 0.000000000 961.500000000\n");
+}
+
+TEST(Cli, ProbeIrb1600MatchesDhAtThePapersFinalPose) {
+  const Outcome r = run({"probe", script("abb_irb1600_12.scn"), "--pose", "-180,-60,-40,-180,-115,-180"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::string name;
+  const Eigen::Vector3d p = parse_probe_line(r.out, name);
+  EXPECT_EQ(name, "Point1");
+  constexpr double d = std::numbers::pi / 180;
+  const Eigen::Vector3d dh = bt::irb1600_tip({-180 * d, -60 * d, -40 * d, -180 * d, -115 * d, -180 * d});
+  // Printed to 9 decimals: rounding 5e-10 mm plus the kinematics' 1e-12.
+  EXPECT_LT((p - dh).cwiseAbs().maxCoeff(), 1e-9) << r.out;
+  EXPECT_EQ(r.err, "");
+}
+
+TEST(Cli, PoseBeyondALimitWarnsButStillAnswers) {
+  const Outcome r = run({"probe", script("abb_irb1600_12.scn"), "--pose=0,140,0,0,0,0"});
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.err, script("abb_irb1600_12.scn") + ": warning: joint 2 at 140 deg is beyond its limit of +-136 deg\n");
+  EXPECT_EQ(r.out.rfind("Point1 ", 0), 0u);
+}
+
+TEST(Cli, CheckPrintsTheModel) {
+  const Outcome r = run({"check", script("impact_pendulum_v1.scn")});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out,
+            "script " + script("impact_pendulum_v1.scn") + "\n"
+            "system Impact_Pendulum: 2 bodies, 1 joints, 0 parts, 1 probes, 288 triangles\n"
+            "  model frame in the viewer frame: origin (0, 0, 0) mm, axes x (0, -1, 0) y (1, 0, 0) z (0, 0, 1)\n"
+            "joints\n"
+            "  1 revolute about z, frame at (0, 0, 0) mm in body 0, initial 0 deg, limit none\n"
+            "bodies\n"
+            "  0 Impact_Pendulum: 5 meshes, 108 triangles, color 0.91 0 0\n"
+            "  1 Impact_Pendulum#1: 3 meshes, 180 triangles, color 0 0.6 0.6\n"
+            "parts\n"
+            "probes\n"
+            "  Point1: in body 1 (Impact_Pendulum#1) at (0, 1000, 0) mm, reported in body 0 (Impact_Pendulum)\n");
+  EXPECT_EQ(r.err, "");
+}
+
+TEST(Cli, CheckListsThePartsWithTriangleCounts) {
+  const Outcome r = run({"check", script("abb_irb1600_12.scn")});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("system ABB_IRB1600_12: 7 bodies, 6 joints, 7 parts, 1 probes"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  2 revolute about y, frame at (150, 0, 486.5) mm in body 1, initial 0 deg, limit +-136 deg\n"),
+            std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  5 ABB_IRB1600_12#5: 1 meshes, "), std::string::npos);
+  EXPECT_NE(r.out.find(" triangles, color 1 1 1\n"), std::string::npos);  // 1.1 clamped
+  const std::regex part(R"(  IRB1600_X-120_m2004_rev0_01-\d_Body\d: [1-9]\d* triangles, scale 1, \S+\.stl\n)");
+  const auto n = std::distance(std::sregex_iterator(r.out.begin(), r.out.end(), part), std::sregex_iterator());
+  EXPECT_EQ(n, 7) << r.out;
+}
+
+TEST(Cli, ScriptErrorsGiveFileLineColumnAndExit1) {
+  bt::TempDir d;
+  const fs::path bad = d.write("bad.scn", "Project P Joint 1 revolute z;\ncube A 1 1 1;\nSet P#2 add A;\n");
+  Outcome r = run({"probe", bad.string()});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, bad.string() + ":3:5: error: body 'P#2' beyond the joints, expected P or P#1 (the system has 1 joint)\n");
+  EXPECT_EQ(r.out, "");
+  const fs::path syntax = d.write("syntax.scn", "Project P;\n  cube A 1 2 3\n");
+  r = run({"check", syntax.string()});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, syntax.string() + ":3:1: error: end of file, expected ';' to end the cube statement begun at 2:3\n");
+}
+
+TEST(Cli, MissingScriptAndMissingPart) {
+  bt::TempDir d;
+  const std::string none = (d.path() / "none.scn").string();
+  Outcome r = run({"check", none});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, none + ": error: cannot open the file (No such file or directory), expected a readable scene script\n");
+  const fs::path s = d.write("s.scn", "Robot R;\nPart Nowhere;\n");
+  r = run({"check", s.string(), "--parts", (d.path() / "p1").string()});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err.rfind(s.string() + ":2:6: error: part 'Nowhere' not found", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("  note: searched " + (d.path() / "p1").string() + " (no such folder)\n"), std::string::npos) << r.err;
+}
+
+TEST(Cli, PartsOptionFindsParts) {
+  bt::TempDir d;
+  const fs::path s = d.write("s.scn", "Robot R;\nPart Tri;\nSet R add Tri; Render R;\n");
+  d.write("lib/Tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const Outcome r = run({"check", s.string(), "--parts", (d.path() / "lib").string()});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("  Tri: 1 triangles, scale 1, " + (d.path() / "lib/Tri.obj").string() + "\n"), std::string::npos) << r.out;
+  // The same through BONDSIM_PARTS.
+  const Outcome e = run({"check", s.string()}, "BONDSIM_PARTS=" + quoted((d.path() / "lib").string()));
+  EXPECT_EQ(e.code, 0) << e.err;
+}
+
+TEST(Cli, BadPoseValues) {
+  Outcome r = run({"probe", script("impact_pendulum_v1.scn"), "--pose", "1,2"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, "bondsim-visual: error: --pose: 2 joint values, expected 1 (one per joint of Impact_Pendulum)\n");
+  r = run({"probe", script("impact_pendulum_v1.scn"), "--pose", "ten"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, "bondsim-visual: error: --pose: value 1 'ten', expected a decimal number (values separated by ',')\n");
+}
+
+TEST(Cli, UsageErrorsExit2) {
+  EXPECT_EQ(run({}).code, 2);
+  EXPECT_EQ(run({"probe"}).code, 2);
+  EXPECT_EQ(run({"frobnicate", script("impact_pendulum_v1.scn")}).code, 2);
+  const Outcome help = run({"--help"});
+  EXPECT_EQ(help.code, 0);
+  EXPECT_NE(help.out.find("probe"), std::string::npos);
+}

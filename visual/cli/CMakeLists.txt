@@ -1,0 +1,10 @@
+# cli/: the `bondsim-visual` program, one file per subcommand (commands.h).
+add_executable(bondsim-visual
+  main.cpp
+  scene_options.cpp
+  number_format.cpp
+  cmd_check.cpp
+  cmd_probe.cpp
+)
+target_link_libraries(bondsim-visual PRIVATE bondsim_visual_scene CLI11::CLI11)
+bondsim_defaults(bondsim-visual)

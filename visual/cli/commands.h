@@ -1,0 +1,17 @@
+#pragma once
+// The subcommands of `bondsim-visual`, one file each (cmd_<name>.cpp).  Each adds its
+// subcommand to the program with a callback that does the work; a callback reports
+// failure by throwing (main.cpp prints what() on stderr and exits 1), so every
+// subcommand has the same error behaviour.  To add one: write cmd_<name>.cpp with
+// add_<name>_command, declare it here, call it from main.cpp, list the file in
+// CMakeLists.txt.
+
+#include <CLI/CLI.hpp>
+
+namespace bondsim::visual::cli {
+
+void add_check_command(CLI::App& app);   // cmd_check.cpp: print the model
+void add_probe_command(CLI::App& app);   // cmd_probe.cpp: probe coordinates at a pose
+void add_render_command(CLI::App& app);  // cmd_render.cpp (visual-render): PNG frames
+
+}  // namespace bondsim::visual::cli

@@ -1,0 +1,31 @@
+// bondsim-visual: the paper's BondSimVisual as a command-line program.  Reads a scene
+// script, builds the bodies, and answers per subcommand (see commands.h).
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "visual/cli/commands.h"
+#include "visual/script/diagnostic.h"
+
+int main(int argc, char** argv) {
+  namespace cli = bondsim::visual::cli;
+  CLI::App app{"bondsim-visual: scene scripts, probes and off-screen rendering of multibody "
+               "systems"};
+  app.require_subcommand(1);
+  cli::add_check_command(app);
+  cli::add_probe_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;  // usage errors: 2, as most command-line tools do
+  } catch (const bondsim::visual::ScriptError& e) {
+    std::cerr << e.what() << '\n';
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "bondsim-visual: error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,14 @@
+# script/: the paper's scene-script language.  Text -> tokens (lexer) -> syntax tree
+# (parser, ast.h) -> Scene (build_scene: names, bodies, shapes, parts).
+add_library(bondsim_visual_script
+  diagnostic.cpp
+  keywords.cpp
+  lexer.cpp
+  parser.cpp
+  transform.cpp
+  build_scene.cpp
+  load_script.cpp
+)
+target_include_directories(bondsim_visual_script PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bondsim_visual_script PUBLIC bondsim_visual_mesh Eigen3::Eigen)
+bondsim_defaults(bondsim_visual_script)
