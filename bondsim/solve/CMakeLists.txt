@@ -1,0 +1,12 @@
+# solve/: IDA integration of a compiled model (initialisation, events, outputs).
+add_library(bondsim_solve
+  stats.cpp
+  projection.cpp
+  ida_integrator.cpp
+  simulator.cpp
+)
+target_include_directories(bondsim_solve PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bondsim_solve PUBLIC bondsim_dae Eigen3::Eigen
+  SUNDIALS::ida_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
+  SUNDIALS::sunlinsolklu_shared SUNDIALS::sunmatrixsparse_shared SUNDIALS::sunmatrixdense_shared)
+bondsim_defaults(bondsim_solve)

@@ -1,0 +1,214 @@
+#include "bondsim/solve/ida_integrator.h"
+
+#include <ida/ida_ls.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_klu.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunmatrix/sunmatrix_sparse.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace bondsim::solve {
+
+namespace {
+
+IdaIntegrator& self(void* user_data) { return *static_cast<IdaIntegrator*>(user_data); }
+
+int residual_cb(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* ud) {
+  return self(ud).residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp),
+                           N_VGetArrayPointer(r));
+}
+
+int jacobian_cb(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vector /*r*/,
+                SUNMatrix J, void* ud, N_Vector, N_Vector, N_Vector) {
+  return self(ud).jacobian(t, cj, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), J);
+}
+
+int root_cb(sunrealtype t, N_Vector y, N_Vector yp, sunrealtype* g, void* ud) {
+  return self(ud).root_functions(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), g);
+}
+
+void error_cb(int code, const char* /*module*/, const char* function, char* msg, void* ud) {
+  self(ud).error(code, function, msg);
+}
+
+void check(int flag, const char* what) {
+  if (flag < 0) throw std::runtime_error(std::string("IDA setup failed: ") + what);
+}
+
+}  // namespace
+
+IdaIntegrator::IdaIntegrator(const dae::CompiledDae& model, const SolverOptions& options,
+                             const std::vector<double>& inputs, const std::vector<double>& modes)
+    : model_(model),
+      options_(options),
+      inputs_(inputs),
+      modes_(modes),
+      rws_(model.residual().workspace()),
+      jws_(model.jacobian().workspace()),
+      gws_(model.roots().workspace()),
+      ctx_(make_context()) {
+  const auto n = static_cast<sunindextype>(model.size());
+  y_.reset(N_VNew_Serial(n, ctx_.get()));
+  yp_.reset(N_VNew_Serial(n, ctx_.get()));
+  id_.reset(N_VNew_Serial(n, ctx_.get()));
+  if (!y_ || !yp_ || !id_) throw std::runtime_error("SUNDIALS: out of memory");
+  N_VConst(0.0, yp_.get());
+  double* id = N_VGetArrayPointer(id_.get());
+  for (std::size_t i = 0; i < model.size(); ++i)
+    id[i] = model.dae().unknowns[i].differential ? 1.0 : 0.0;
+
+  switch (options.linear_solver) {
+    case LinearSolverKind::Dense: sparse_ = false; break;
+    case LinearSolverKind::Sparse: sparse_ = true; break;
+    case LinearSolverKind::Automatic: sparse_ = model.size() >= options.sparse_threshold; break;
+  }
+  if (sparse_) {
+    const auto nnz = static_cast<sunindextype>(std::max<std::size_t>(1, model.jacobian_entries().size()));
+    A_.reset(SUNSparseMatrix(n, n, nnz, CSC_MAT, ctx_.get()));
+    if (A_) ls_.reset(SUNLinSol_KLU(y_.get(), A_.get(), ctx_.get()));
+    linear_name_ = "klu";
+  } else {
+    A_.reset(SUNDenseMatrix(n, n, ctx_.get()));
+    if (A_) ls_.reset(SUNLinSol_Dense(y_.get(), A_.get(), ctx_.get()));
+    linear_name_ = "dense";
+  }
+  if (!A_ || !ls_) throw std::runtime_error("SUNDIALS: cannot create the linear solver");
+
+  mem_.reset(IDACreate(ctx_.get()));
+  if (!mem_) throw std::runtime_error("SUNDIALS: IDACreate failed");
+  void* mem = mem_.get();
+  check(IDASetErrHandlerFn(mem, error_cb, this), "error handler");
+  check(IDASetUserData(mem, this), "user data");
+}
+
+double* IdaIntegrator::y() { return N_VGetArrayPointer(y_.get()); }
+double* IdaIntegrator::yp() { return N_VGetArrayPointer(yp_.get()); }
+
+bool IdaIntegrator::stop_requested() const {
+  return options_.stop_request && options_.stop_request->load(std::memory_order_relaxed) != 0;
+}
+
+bool IdaIntegrator::restart(double t, double tout1) {
+  void* mem = mem_.get();
+  last_error_.clear();
+  if (!initialised_) {
+    check(IDAInit(mem, residual_cb, t, y_.get(), yp_.get()), "IDAInit");
+    check(IDASStolerances(mem, options_.rtol, options_.atol), "tolerances");
+    check(IDASetLinearSolver(mem, ls_.get(), A_.get()), "linear solver");
+    check(IDASetJacFn(mem, jacobian_cb), "Jacobian");
+    check(IDASetId(mem, id_.get()), "id");
+    check(IDASetSuppressAlg(mem, options_.suppress_algebraic ? SUNTRUE : SUNFALSE), "suppress");
+    check(IDASetMaxNumSteps(mem, options_.max_steps_per_output), "max steps");
+    if (options_.max_step) check(IDASetMaxStep(mem, *options_.max_step), "max step");
+    if (!model_.relations().empty()) {
+      check(IDARootInit(mem, static_cast<int>(model_.relations().size()), root_cb), "roots");
+      check(IDASetNoInactiveRootWarn(mem), "root warnings");
+    }
+    initialised_ = true;
+  } else {
+    check(IDAReInit(mem, t, y_.get(), yp_.get()), "IDAReInit");
+  }
+  baseline_ = read_counters();
+  const int flag = IDACalcIC(mem, IDA_YA_YDP_INIT, tout1);
+  if (flag < 0) {
+    if (last_error_.empty()) last_error_ = IDAGetReturnFlagName(flag);
+    return false;
+  }
+  IDAGetConsistentIC(mem, y_.get(), yp_.get());
+  return true;
+}
+
+int IdaIntegrator::advance(double tout, double& tret) {
+  return IDASolve(mem_.get(), tout, &tret, y_.get(), yp_.get(), IDA_NORMAL);
+}
+
+std::vector<int> IdaIntegrator::roots_found() {
+  std::vector<int> r(model_.relations().size(), 0);
+  if (!r.empty()) IDAGetRootInfo(mem_.get(), r.data());
+  return r;
+}
+
+IdaIntegrator::Counters IdaIntegrator::read_counters() const {
+  Counters c;
+  void* mem = mem_.get();
+  IDAGetNumSteps(mem, &c.steps);
+  IDAGetNumResEvals(mem, &c.res);
+  IDAGetNumJacEvals(mem, &c.jac);
+  IDAGetNumLinSolvSetups(mem, &c.setups);
+  IDAGetNumNonlinSolvIters(mem, &c.nni);
+  IDAGetNumNonlinSolvConvFails(mem, &c.ncf);
+  IDAGetNumErrTestFails(mem, &c.etf);
+  if (!model_.relations().empty()) IDAGetNumGEvals(mem, &c.ge);
+  return c;
+}
+
+void IdaIntegrator::add_counters(RunStats& s) {
+  if (!initialised_) return;
+  // IDAReInit zeroes IDA's counters; the baseline taken right after each restart makes
+  // the sum right whether or not a counter was reset.
+  const Counters c = read_counters();
+  s.steps += c.steps - baseline_.steps;
+  s.residual_evals += c.res - baseline_.res;
+  s.jacobian_evals += c.jac - baseline_.jac;
+  s.linear_setups += c.setups - baseline_.setups;
+  s.nonlinear_iters += c.nni - baseline_.nni;
+  s.nonlinear_fails += c.ncf - baseline_.ncf;
+  s.error_test_fails += c.etf - baseline_.etf;
+  s.root_evals += c.ge - baseline_.ge;
+  baseline_ = c;
+}
+
+int IdaIntegrator::residual(double t, const double* y, const double* yp, double* r) {
+  if (stop_requested()) return -1;
+  model_.residual().run({t, y, yp, inputs_.data(), modes_.data()}, rws_.data());
+  const auto& slots = model_.residual().root_slots();
+  bool finite = true;
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    r[i] = rws_[slots[i]];
+    finite = finite && std::isfinite(r[i]);
+  }
+  return finite ? 0 : 1;  // 1: recoverable, IDA retries with a smaller step
+}
+
+int IdaIntegrator::jacobian(double t, double cj, const double* y, const double* yp, SUNMatrix J) {
+  model_.jacobian().run({t, y, yp, inputs_.data(), modes_.data()}, jws_.data());
+  const auto& entries = model_.jacobian_entries();
+  auto value = [&](const dae::JacobianEntry& e) {
+    double v = 0.0;
+    if (e.dy != dae::JacobianEntry::kZero) v += jws_[e.dy];
+    if (e.dyp != dae::JacobianEntry::kZero) v += cj * jws_[e.dyp];
+    return v;
+  };
+  if (sparse_) {
+    sunindextype* colptr = SUNSparseMatrix_IndexPointers(J);
+    sunindextype* rowval = SUNSparseMatrix_IndexValues(J);
+    double* data = SUNSparseMatrix_Data(J);
+    const auto& starts = model_.column_starts();
+    for (std::size_t c = 0; c < starts.size(); ++c) colptr[c] = starts[c];
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+      rowval[k] = entries[k].row;
+      data[k] = value(entries[k]);
+    }
+  } else {
+    SUNMatZero(J);
+    double** cols = SUNDenseMatrix_Cols(J);
+    for (const dae::JacobianEntry& e : entries) cols[e.col][e.row] = value(e);
+  }
+  return 0;
+}
+
+int IdaIntegrator::root_functions(double t, const double* y, const double* yp, double* g) {
+  model_.roots().run({t, y, yp, inputs_.data(), modes_.data()}, gws_.data());
+  const auto& slots = model_.roots().root_slots();
+  for (std::size_t i = 0; i < slots.size(); ++i) g[i] = gws_[slots[i]];
+  return 0;
+}
+
+void IdaIntegrator::error(int code, const char* function, const char* message) {
+  if (code >= 0) return;  // warnings: the run loop reports what matters
+  last_error_ = std::string(function) + ": " + message;
+}
+
+}  // namespace bondsim::solve

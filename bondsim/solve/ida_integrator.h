@@ -1,0 +1,71 @@
+#pragma once
+// IDA on a CompiledDae: residual, analytic Jacobian (dense LU or KLU) and root
+// functions as callbacks; (re)initialisation with consistent initial conditions
+// (IDACalcIC for the algebraic unknowns and the derivatives); counters summed over
+// restarts.  The event modes and the inputs live outside: the callbacks read them
+// through the pointers given to the constructor, and the run loop changes them only
+// between IDASolve calls, followed by a restart.
+
+#include <string>
+#include <vector>
+
+#include "bondsim/dae/compiled.h"
+#include "bondsim/solve/options.h"
+#include "bondsim/solve/stats.h"
+#include "bondsim/solve/sundials_handles.h"
+
+namespace bondsim::solve {
+
+class IdaIntegrator {
+ public:
+  IdaIntegrator(const dae::CompiledDae& model, const SolverOptions& options,
+                const std::vector<double>& inputs, const std::vector<double>& modes);
+  IdaIntegrator(const IdaIntegrator&) = delete;
+  IdaIntegrator& operator=(const IdaIntegrator&) = delete;
+
+  double* y();
+  double* yp();
+
+  // (Re)starts at t from y, yp (y's differential part is kept, the rest is computed).
+  // tout1 is the next time the caller wants: it only sets the scale of IC's step.
+  // Returns false with last_error() on failure.
+  bool restart(double t, double tout1);
+
+  // IDASolve(..., IDA_NORMAL): y, yp at tret (= tout, or a root before it).
+  int advance(double tout, double& tret);
+  std::vector<int> roots_found();
+
+  void add_counters(RunStats& stats);  // counters since the last restart, then rebaseline
+  const std::string& last_error() const { return last_error_; }
+  const std::string& linear_solver() const { return linear_name_; }
+  bool stop_requested() const;
+
+  // The C callbacks (public for the SUNDIALS function pointers only).
+  int residual(double t, const double* y, const double* yp, double* r);
+  int jacobian(double t, double cj, const double* y, const double* yp, SUNMatrix J);
+  int root_functions(double t, const double* y, const double* yp, double* g);
+  void error(int code, const char* function, const char* message);
+
+ private:
+  struct Counters {
+    long steps = 0, res = 0, jac = 0, setups = 0, nni = 0, ncf = 0, etf = 0, ge = 0;
+  };
+  Counters read_counters() const;
+
+  const dae::CompiledDae& model_;
+  const SolverOptions& options_;
+  const std::vector<double>& inputs_;
+  const std::vector<double>& modes_;
+  std::vector<double> rws_, jws_, gws_;
+  ContextHandle ctx_;
+  VectorHandle y_, yp_, id_;
+  MatrixHandle A_;
+  LinearSolverHandle ls_;
+  IdaHandle mem_;
+  bool sparse_ = false;
+  bool initialised_ = false;
+  Counters baseline_;
+  std::string last_error_, linear_name_;
+};
+
+}  // namespace bondsim::solve

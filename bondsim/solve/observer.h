@@ -1,0 +1,51 @@
+#pragma once
+// How the solver talks to the rest of the program during a run.
+//
+// Observers (result sinks: CSV, progress, later the IPC runtime's logging) receive every
+// output sample in time order.  An InputExchange (the IPC runtime of issue 5) is called
+// at its exchange times with the values the model sends and may write new values of the
+// model's inputs; the solver then restarts cleanly from the current state, since the
+// inputs are piecewise constant signals in the equations.
+
+#include <span>
+#include <string>
+#include <vector>
+
+namespace bondsim::solve {
+
+struct RunStats;
+
+struct RunHeader {
+  std::string model;
+  std::vector<std::string> columns;  // output columns, without the leading t_s
+  double t_start = 0.0, t_end = 0.0;
+};
+
+struct Sample {
+  double t = 0.0;
+  std::span<const double> outputs;  // parallel to RunHeader::columns
+  std::span<const double> y, yp;    // the solver's unknowns (CompiledDae numbering)
+};
+
+enum class RunEnd { Completed, Interrupted, Failed };
+
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void begin(const RunHeader&) {}
+  virtual void sample(const Sample& s) = 0;
+  virtual void event(double /*t*/, const std::string& /*what*/) {}
+  virtual void end(RunEnd, double /*t_reached*/) {}
+};
+
+class InputExchange {
+ public:
+  virtual ~InputExchange() = default;
+  // Seconds between exchanges; <= 0 means at every output time.
+  virtual double interval() const = 0;
+  // sends: the model's IPC signals at t (IpcSpec::sends order); inputs: all of
+  // System::inputs, to be updated in place.  Returns true if any input changed.
+  virtual bool exchange(double t, std::span<const double> sends, std::span<double> inputs) = 0;
+};
+
+}  // namespace bondsim::solve

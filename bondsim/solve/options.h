@@ -1,0 +1,33 @@
+#pragma once
+// Settings of one integration run.  The model's run defaults fill them first, the
+// command line overrides (cli/cmd_run.cpp); see docs/solver.md for what each does.
+
+#include <atomic>
+#include <cstddef>
+#include <optional>
+
+namespace bondsim::solve {
+
+enum class LinearSolverKind { Automatic, Dense, Sparse };
+
+struct SolverOptions {
+  double t_start = 0.0;
+  double t_end = 1.0;
+  double output_interval = 0.01;
+  double rtol = 1e-6;
+  double atol = 1e-8;
+  std::optional<double> max_step;
+  LinearSolverKind linear_solver = LinearSolverKind::Automatic;
+  // Automatic: KLU from this many unknowns on, dense LU below (bench/engine measures
+  // where the two cross on this machine; docs/solver.md gives the numbers).
+  std::size_t sparse_threshold = 60;
+  // Leave algebraic unknowns out of IDA's local error test.  They are determined by the
+  // differential ones through index-1 equations, so their error follows the states'.
+  bool suppress_algebraic = true;
+  int max_event_iterations = 20;
+  long max_steps_per_output = 200000;
+  // Polled during the run (every residual evaluation): non-zero stops it cleanly.
+  const std::atomic<int>* stop_request = nullptr;
+};
+
+}  // namespace bondsim::solve

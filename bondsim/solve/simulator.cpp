@@ -1,0 +1,314 @@
+#include "bondsim/solve/simulator.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <algorithm>
+#include <limits>
+
+#include "bondsim/solve/ida_integrator.h"
+#include "bondsim/solve/projection.h"
+
+namespace bondsim::solve {
+
+namespace {
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+std::string location(const dae::SourceLoc& w) {
+  if (w.file.empty()) return "";
+  return w.file + ":" + std::to_string(w.line) + ":" + std::to_string(w.column) + ": ";
+}
+
+// Why a restart failed, as an exception inside the run loop.
+struct RunFailure {
+  std::string message;
+};
+
+}  // namespace
+
+struct Simulator::Impl {
+  const dae::CompiledDae& model;
+  SolverOptions opt;
+  std::vector<Observer*> observers;
+  InputExchange* exchange = nullptr;
+  RunStats stats;
+  std::vector<std::string> warnings;
+
+  std::vector<double> inputs, modes;
+  std::unique_ptr<IdaIntegrator> ida;
+  ConstraintProjection projection;
+  std::vector<double> ows, sws, tws;  // output, send, truth workspaces
+  std::vector<double> outputs, sends;
+  std::vector<double> y_plain, yp_plain;  // n == 0 or before IDA exists
+
+  Impl(const dae::CompiledDae& m, SolverOptions o)
+      : model(m),
+        opt(std::move(o)),
+        projection(m),
+        ows(m.outputs().workspace()),
+        sws(m.sends().workspace()),
+        tws(m.truth().workspace()),
+        outputs(m.dae().outputs.size()),
+        sends(m.sends().root_slots().size()) {
+    for (const auto& in : m.dae().inputs) inputs.push_back(in.initial);
+    modes.assign(m.relations().size(), 0.0);
+    y_plain.assign(m.size(), 0.0);
+    yp_plain.assign(m.size(), 0.0);
+    if (m.size() > 0) ida = std::make_unique<IdaIntegrator>(m, opt, inputs, modes);
+    stats.unknowns = m.size();
+    stats.jacobian_nonzeros = m.jacobian_entries().size();
+    stats.relations = m.relations().size();
+    stats.constraints = m.dae().constraints.size();
+    stats.linear_solver = ida ? ida->linear_solver() : "none";
+  }
+
+  double* y() { return ida ? ida->y() : y_plain.data(); }
+  double* yp() { return ida ? ida->yp() : yp_plain.data(); }
+
+  bool stop_requested() const {
+    return opt.stop_request && opt.stop_request->load(std::memory_order_relaxed) != 0;
+  }
+
+  dae::EvalPoint at(double t) { return {t, y(), yp(), inputs.data(), modes.data()}; }
+
+  // Truth value of every relation, computed (not held) at the current point.
+  std::vector<double> truth(double t) {
+    model.truth().run(at(t), tws.data());
+    std::vector<double> v;
+    for (std::uint32_t s : model.truth().root_slots()) v.push_back(tws[s]);
+    return v;
+  }
+
+  std::string relation_text(std::size_t k) const {
+    const auto& r = model.relations()[k];
+    return location(r.where) + model.dae().text(r.node);
+  }
+
+  // Projection of the states onto the leftover constraints.  At t0 the model's fixed
+  // start values are held and only the free states move; if that cannot satisfy the
+  // constraints, the fixed ones may move too (a million times stiffer than the free
+  // ones) and each one moved is reported.  At restarts every state weighs the same,
+  // relative to its size: that removes the drift accumulated since the last restart.
+  void project(double t, bool initial) {
+    if (projection.empty()) return;
+    const auto& states = model.states();
+    std::vector<double> target(states.size()), weight(states.size());
+    auto weigh = [&](bool hold_fixed) {
+      for (std::size_t k = 0; k < states.size(); ++k) {
+        const auto& u = model.dae().unknowns[states[k]];
+        const double scale = 1.0 + std::fabs(target[k]);
+        const bool fixed = initial && u.start_fixed;
+        weight[k] = fixed && hold_fixed ? std::numeric_limits<double>::infinity()
+                                        : (fixed ? 1e6 : 1.0) / (scale * scale);
+      }
+    };
+    for (std::size_t k = 0; k < states.size(); ++k) target[k] = y()[states[k]];
+    // Far below IDA's own accuracy, so the restart does not perturb the solution.
+    const double tol = 1e-3 * opt.atol;
+    weigh(true);
+    ProjectionResult r =
+        projection.project(t, y(), yp(), inputs.data(), modes.data(), target, weight, tol);
+    if (!r.converged && initial) {
+      for (std::size_t k = 0; k < states.size(); ++k) y()[states[k]] = target[k];
+      weigh(false);
+      r = projection.project(t, y(), yp(), inputs.data(), modes.data(), target, weight, tol);
+    }
+    if (!r.converged) {
+      const auto& c = model.dae().constraints[r.worst];
+      throw RunFailure{location(c.where) + "cannot satisfy the constraint of " + c.origin +
+                       " at t = " + fmt(t) + " s (residual " + fmt(r.residual) + ")"};
+    }
+    if (!initial) return;
+    for (std::size_t k = 0; k < states.size(); ++k) {
+      const auto& u = model.dae().unknowns[states[k]];
+      const double moved = std::fabs(y()[states[k]] - target[k]);
+      if (u.start_fixed && moved > 1e-9 * (1.0 + std::fabs(target[k])))
+        warnings.push_back(location(u.where) + "initial value " + u.name + " = " +
+                           fmt(target[k]) + " changed to " + fmt(y()[states[k]]) +
+                           " to satisfy the model's constraints");
+    }
+  }
+
+  // Consistent restart at t: projection, IDACalcIC, then event iteration until the
+  // modes agree with the relations they hold (those in `exempt` were just set from the
+  // direction of their crossing and are left alone: at their root they read either way).
+  void restart(double t, double tout1, bool initial, const std::vector<bool>& exempt) {
+    for (int iteration = 0;; ++iteration) {
+      if (iteration > opt.max_event_iterations)
+        throw RunFailure{"event iteration did not settle at t = " + fmt(t) + " s"};
+      project(t, initial);
+      if (ida) {
+        // IDACalcIC only takes the scale of its trial step from tout1; it must not be t.
+        if (!(tout1 - t > 1e-3 * opt.output_interval)) tout1 = t + opt.output_interval;
+        if (ida->restart(t, tout1))
+          ++stats.restarts;
+        else
+          throw RunFailure{"no consistent initial values at t = " + fmt(t) + " s: " +
+                           ida->last_error()};
+      }
+      const std::vector<double> now = truth(t);
+      bool changed = false;
+      for (std::size_t k = 0; k < modes.size(); ++k) {
+        if (!exempt.empty() && exempt[k]) continue;
+        if (now[k] != modes[k]) {
+          modes[k] = now[k];
+          changed = true;
+        }
+      }
+      if (!changed) return;
+    }
+  }
+
+  void emit(double t) {
+    model.outputs().run(at(t), ows.data());
+    const auto& slots = model.outputs().root_slots();
+    for (std::size_t i = 0; i < slots.size(); ++i) outputs[i] = ows[slots[i]];
+    Sample s;
+    s.t = t;
+    s.outputs = outputs;
+    s.y = std::span<const double>(y(), model.size());
+    s.yp = std::span<const double>(yp(), model.size());
+    for (Observer* o : observers) o->sample(s);
+    ++stats.outputs;
+    if (!projection.empty()) {
+      const ProjectionResult d = projection.measure(t, y(), yp(), inputs.data(), modes.data());
+      if (!(d.residual <= stats.constraint_drift)) {
+        stats.constraint_drift = d.residual;
+        stats.drift_time = t;
+        stats.drift_constraint = model.dae().constraints[d.worst].origin;
+      }
+    }
+  }
+
+  // Returns true if the inputs changed.
+  bool do_exchange(double t) {
+    model.sends().run(at(t), sws.data());
+    const auto& slots = model.sends().root_slots();
+    for (std::size_t i = 0; i < slots.size(); ++i) sends[i] = sws[slots[i]];
+    return exchange->exchange(t, sends, inputs);
+  }
+
+  void handle_roots(double t, double tout1) {
+    const std::vector<int> found = ida->roots_found();
+    std::vector<bool> exempt(found.size(), false);
+    for (std::size_t k = 0; k < found.size(); ++k) {
+      if (found[k] == 0) continue;
+      // g > 0 where the relation holds: rising means it just became true.
+      modes[k] = found[k] > 0 ? 1.0 : 0.0;
+      exempt[k] = true;
+      ++stats.events;
+      const std::string what = relation_text(k) + (found[k] > 0 ? " became true" : " became false");
+      for (Observer* o : observers) o->event(t, what);
+    }
+    ida->add_counters(stats);
+    restart(t, tout1, false, exempt);
+  }
+
+  RunOutcome run() {
+    const auto wall0 = std::chrono::steady_clock::now();
+    RunOutcome out;
+    RunHeader header;
+    header.model = model.dae().name;
+    for (const auto& o : model.dae().outputs) header.columns.push_back(o.column);
+    header.t_start = opt.t_start;
+    header.t_end = opt.t_end;
+    for (Observer* o : observers) o->begin(header);
+
+    const double t0 = opt.t_start, dt = opt.output_interval;
+    double t = t0;
+    try {
+      if (!(dt > 0.0) || !(opt.t_end >= t0))
+        throw RunFailure{"bad time grid: need output interval > 0 and t_end >= t_start"};
+      for (std::size_t i = 0; i < model.size(); ++i) y()[i] = model.dae().unknowns[i].start;
+      modes = truth(t0);
+      const double tout1 = t0 + std::min(dt, std::max(opt.t_end - t0, dt));
+      restart(t0, tout1, true, {});
+      if (exchange && do_exchange(t0)) restart(t0, tout1, false, {});
+      emit(t0);
+
+      // Output times t0 + k dt (computed, not accumulated), and t_end itself.
+      const double ex_dt = exchange && exchange->interval() > 0 ? exchange->interval() : 0.0;
+      std::size_t k = 1, kx = 1;
+      const double eps = 1e-9 * dt;
+      auto next_output = [&] {
+        const double tk = t0 + static_cast<double>(k) * dt;
+        return tk > opt.t_end - eps ? opt.t_end : tk;
+      };
+      auto next_exchange = [&] {
+        return ex_dt > 0 ? t0 + static_cast<double>(kx) * ex_dt
+                         : std::numeric_limits<double>::infinity();
+      };
+      int events_here = 0;
+      double last_event_t = -std::numeric_limits<double>::infinity();
+      while (t < opt.t_end) {
+        const double t_out = next_output(), t_ex = next_exchange();
+        const double tout = std::min(t_out, t_ex);
+        double tret = tout;
+        // An event can land on the next output time up to rounding; the restarted state
+        // there is the post-event one, which is what that output must show.
+        const bool already_there =
+            tout - t <= 1e3 * std::numeric_limits<double>::epsilon() *
+                            std::max({1.0, std::fabs(t), std::fabs(tout)});
+        if (ida && !already_there) {
+          const int flag = ida->advance(tout, tret);
+          if (stop_requested()) {
+            t = tret;
+            out.end = RunEnd::Interrupted;
+            out.message = "stopped at t = " + fmt(t) + " s";
+            break;
+          }
+          if (flag == IDA_ROOT_RETURN) {
+            t = tret;
+            events_here = (t - last_event_t <= 1e-12 * (1.0 + std::fabs(t))) ? events_here + 1 : 0;
+            last_event_t = t;
+            if (events_here > 100)
+              throw RunFailure{"events chatter at t = " + fmt(t) + " s (over 100 at one instant)"};
+            handle_roots(t, tout);
+            continue;
+          }
+          if (flag < 0)
+            throw RunFailure{"IDA failed at t = " + fmt(tret) + " s: " + ida->last_error()};
+        }
+        t = tout;
+        bool inputs_changed = false;
+        if (tout == t_ex) {
+          inputs_changed = do_exchange(t);
+          ++kx;
+        }
+        if (tout == t_out) {
+          emit(t);
+          ++k;
+        }
+        if (inputs_changed && t < opt.t_end) {
+          ida->add_counters(stats);
+          restart(t, next_output(), false, {});
+        }
+      }
+    } catch (const RunFailure& f) {
+      out.end = RunEnd::Failed;
+      out.message = f.message;
+    }
+    if (ida) ida->add_counters(stats);
+    out.t_reached = t;
+    stats.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    for (Observer* o : observers) o->end(out.end, t);
+    return out;
+  }
+};
+
+Simulator::Simulator(const dae::CompiledDae& model, SolverOptions options)
+    : impl_(std::make_unique<Impl>(model, std::move(options))) {}
+Simulator::~Simulator() = default;
+void Simulator::add_observer(Observer& o) { impl_->observers.push_back(&o); }
+void Simulator::set_exchange(InputExchange* x) { impl_->exchange = x; }
+RunOutcome Simulator::run() { return impl_->run(); }
+const RunStats& Simulator::stats() const { return impl_->stats; }
+const std::vector<std::string>& Simulator::warnings() const { return impl_->warnings; }
+
+}  // namespace bondsim::solve

@@ -1,0 +1,10 @@
+# solve/: IDA runs of hand-built systems against analytic solutions.
+add_executable(test_solve
+  test_integration.cpp
+  test_index_reduction.cpp
+  test_events.cpp
+  test_exchange.cpp
+)
+target_link_libraries(test_solve PRIVATE bondsim_solve GTest::gtest_main)
+bondsim_defaults(test_solve)
+gtest_discover_tests(test_solve DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,114 @@
+// The step hook for the IPC runtime (solve/observer.h InputExchange): exchange times,
+// the values sent, inputs changed between steps with a clean restart; and a stop
+// request ending the run between output rows.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+
+#include "bondsim/dae/analysis.h"
+#include "bondsim/dae/compiled.h"
+#include "bondsim/solve/simulator.h"
+#include "tests/dae/system_builder.h"
+#include "tests/solve/recorder.h"
+
+using namespace bondsim;
+using dae::ExprId;
+using test::Recorder;
+using test::SystemBuilder;
+
+namespace {
+
+// Sets the input to the exchange count (0, 1, 2, ...) and records what it was sent.
+class Staircase : public solve::InputExchange {
+ public:
+  double interval() const override { return 0.25; }
+  bool exchange(double t, std::span<const double> sends, std::span<double> inputs) override {
+    times.push_back(t);
+    sent.push_back(sends[0]);
+    inputs[0] = static_cast<double>(times.size() - 1);
+    return true;
+  }
+  std::vector<double> times, sent;
+};
+
+dae::System integrator_of_input() {
+  SystemBuilder b;
+  const ExprId x = b.unknown("x", 0.0, true);
+  const ExprId u = b.input("u_mps", 0.0);
+  b.eq(b.der(x), u);
+  b.output("x_m", x);
+  b.output("u_mps", u);
+  dae::System sys = b.take();
+  dae::IpcSpec ipc;
+  ipc.sends.push_back({"x_m", sys.pool.var(0)});
+  ipc.receives = {0};
+  ipc.interval = 0.25;
+  sys.ipc = ipc;
+  return sys;
+}
+
+}  // namespace
+
+TEST(Exchange, InputsAreSetAtExchangeTimesAndHeldBetween) {
+  const dae::CompiledDae model(dae::analyse(integrator_of_input()));
+  solve::SolverOptions opt;
+  opt.t_end = 1.0;
+  opt.output_interval = 0.1;
+  opt.rtol = 1e-10;
+  opt.atol = 1e-12;
+  solve::Simulator sim(model, opt);
+  Staircase stairs;
+  Recorder rec;
+  sim.add_observer(rec);
+  sim.set_exchange(&stairs);
+  ASSERT_EQ(sim.run().end, solve::RunEnd::Completed);
+  // Exchanges at 0, 0.25, 0.5, 0.75, 1.0.
+  ASSERT_EQ(stairs.times.size(), 5u);
+  for (std::size_t i = 0; i < stairs.times.size(); ++i)
+    EXPECT_NEAR(stairs.times[i], 0.25 * static_cast<double>(i), 1e-15);
+  // u = i on [0.25 i, 0.25 (i+1)): x is piecewise linear, x(0.25 i) = 0.25 * i(i-1)/2.
+  auto exact = [](double t) {
+    const double i = std::floor(t / 0.25 + 1e-9);
+    return 0.25 * i * (i - 1) / 2 + i * (t - 0.25 * i);
+  };
+  for (std::size_t i = 0; i < stairs.times.size(); ++i)
+    EXPECT_NEAR(stairs.sent[i], exact(stairs.times[i]), 1e-10) << "t=" << stairs.times[i];
+  for (std::size_t i = 0; i < rec.t.size(); ++i)
+    EXPECT_NEAR(rec.at(i, "x_m"), exact(rec.t[i]), 1e-10) << "t=" << rec.t[i];
+  EXPECT_EQ(sim.stats().restarts, 5);  // the start, then once per changed input before t_end
+}
+
+namespace {
+// Requests a stop once the run passes t_stop, the way the CLI's signal handler does.
+class Stopper : public solve::Observer {
+ public:
+  Stopper(std::atomic<int>& flag, double t_stop) : flag_(flag), t_stop_(t_stop) {}
+  void sample(const solve::Sample& s) override {
+    if (s.t >= t_stop_) flag_.store(2);
+  }
+
+ private:
+  std::atomic<int>& flag_;
+  double t_stop_;
+};
+}  // namespace
+
+TEST(Exchange, StopRequestEndsTheRunAfterTheLastCompleteRow) {
+  const dae::CompiledDae model(dae::analyse(integrator_of_input()));
+  std::atomic<int> stop{0};
+  solve::SolverOptions opt;
+  opt.t_end = 10.0;
+  opt.output_interval = 0.1;
+  opt.stop_request = &stop;
+  solve::Simulator sim(model, opt);
+  Stopper stopper(stop, 0.5);
+  Recorder rec;
+  sim.add_observer(rec);
+  sim.add_observer(stopper);
+  const solve::RunOutcome o = sim.run();
+  EXPECT_EQ(o.end, solve::RunEnd::Interrupted);
+  EXPECT_EQ(rec.how, solve::RunEnd::Interrupted);
+  ASSERT_EQ(rec.t.size(), 6u);  // 0 .. 0.5
+  EXPECT_NEAR(rec.t.back(), 0.5, 1e-12);
+}
