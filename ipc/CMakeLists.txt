@@ -11,6 +11,22 @@ add_library(bondsim_ipc
   protocol/encode.cpp
   protocol/decode.cpp
   protocol/handshake.cpp
+  transport/reactor.cpp
+  transport/connection.cpp
+  fifo/fifo_dir.cpp
+  fifo/signals.cpp
+  fifo/fifo_claim.cpp
+  fifo/fifo_stream.cpp
+  fifo/fifo_listener.cpp
+  fifo/fifo_connect.cpp
+  tcp/address.cpp
+  tcp/tcp_stream.cpp
+  tcp/tcp_listener.cpp
+  tcp/tcp_connect.cpp
+  session/endpoint.cpp
+  session/server_session.cpp
+  session/server.cpp
+  session/client.cpp
 )
 target_include_directories(bondsim_ipc PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bondsim_ipc PUBLIC Boost::headers Threads::Threads)
