@@ -7,3 +7,14 @@ add_library(bondsim_multibody
 target_include_directories(bondsim_multibody PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bondsim_multibody PUBLIC bondsim_meshfile Eigen3::Eigen)
 bondsim_defaults(bondsim_multibody)
+
+# The model language's builtins over part meshes (mesh_volume, mesh_com, mesh_inertia),
+# registered in the front end's builtin registry (builtins.h).  A library of its own so
+# that bondsim_multibody (mass properties) does not depend on the language.
+add_library(bondsim_multibody_builtins
+  builtins.cpp
+  builtins_part_search.cpp
+)
+target_include_directories(bondsim_multibody_builtins PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bondsim_multibody_builtins PUBLIC bondsim_graph bondsim_multibody bondsim_meshfile)
+bondsim_defaults(bondsim_multibody_builtins)

@@ -22,3 +22,9 @@ target_include_directories(test_mesh_mass_properties PRIVATE ${PROJECT_SOURCE_DI
 target_link_libraries(test_mesh_mass_properties PRIVATE bondsim_multibody GTest::gtest_main)
 bondsim_defaults(test_mesh_mass_properties)
 gtest_discover_tests(test_mesh_mass_properties DISCOVERY_TIMEOUT 60)
+
+# The model builtins over part meshes (bondsim_multibody_builtins).
+add_executable(test_multibody_builtins test_multibody_builtins.cpp)
+target_link_libraries(test_multibody_builtins PRIVATE bondsim_multibody_builtins GTest::gtest_main)
+bondsim_defaults(test_multibody_builtins)
+gtest_discover_tests(test_multibody_builtins DISCOVERY_TIMEOUT 60)
