@@ -326,7 +326,7 @@ class Parser {
       }
       semicolon();
     }
-    semicolon();
+    accept(Tok::Semicolon);  // a block needs no ';' after its '}'
     return s;
   }
 
