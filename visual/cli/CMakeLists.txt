@@ -5,6 +5,7 @@ add_executable(bondsim-visual
   number_format.cpp
   cmd_check.cpp
   cmd_probe.cpp
+  cmd_render.cpp
 )
-target_link_libraries(bondsim-visual PRIVATE bondsim_visual_scene CLI11::CLI11)
+target_link_libraries(bondsim-visual PRIVATE bondsim_visual_scene bondsim_visual_render CLI11::CLI11)
 bondsim_defaults(bondsim-visual)
