@@ -1,0 +1,14 @@
+# cli/: the `bondsim` program, one file per subcommand (commands.h registers them).
+add_executable(bondsim
+  main.cpp
+  model_args.cpp
+  run_settings.cpp
+  interrupt.cpp
+  progress.cpp
+  cmd_run.cpp
+  cmd_check.cpp
+  cmd_plot.cpp
+)
+target_link_libraries(bondsim PRIVATE bondsim_graph bondsim_dae bondsim_solve bondsim_sinks
+  bondsim_plot CLI11::CLI11)
+bondsim_defaults(bondsim)

@@ -1,0 +1,89 @@
+// `bondsim run MODEL [--t-end S] [--output-interval S] [--rtol R] [--atol A] --out FILE.csv`
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "bondsim/cli/commands.h"
+#include "bondsim/cli/interrupt.h"
+#include "bondsim/cli/model_args.h"
+#include "bondsim/cli/progress.h"
+#include "bondsim/cli/run_settings.h"
+#include "bondsim/dae/analysis.h"
+#include "bondsim/dae/compiled.h"
+#include "bondsim/graph/load_model.h"
+#include "bondsim/sinks/csv_sink.h"
+#include "bondsim/solve/simulator.h"
+
+namespace bondsim::cli {
+
+namespace {
+
+struct RunArgs {
+  ModelArgs model;
+  RunOverrides overrides;
+  std::string out;
+  bool stats = false;
+  std::string linear = "auto";
+  std::size_t sparse_threshold = solve::SolverOptions{}.sparse_threshold;
+};
+
+int run_command(const RunArgs& a) {
+  install_stop_handlers();
+  const graph::LoadedModel loaded = graph::load_model(a.model.model, load_options(a.model));
+  const dae::CompiledDae model(dae::analyse(loaded.system));
+  for (const auto& w : model.dae().warnings) std::cerr << "bondsim: warning: " << w << "\n";
+
+  solve::SolverOptions opt = resolve_settings(model.dae().defaults, a.overrides);
+  opt.stop_request = &stop_signal();
+  opt.sparse_threshold = a.sparse_threshold;
+  if (a.linear == "dense") opt.linear_solver = solve::LinearSolverKind::Dense;
+  if (a.linear == "klu") opt.linear_solver = solve::LinearSolverKind::Sparse;
+
+  sinks::CsvSink csv(a.out);
+  Progress progress;
+  solve::Simulator sim(model, opt);
+  sim.add_observer(csv);
+  sim.add_observer(progress);
+  const solve::RunOutcome outcome = sim.run();
+  for (const auto& w : sim.warnings()) std::cerr << "bondsim: warning: " << w << "\n";
+  if (a.stats) std::cout << sim.stats().format() << std::flush;
+
+  const std::string rows = std::to_string(csv.rows()) + " rows written to " + a.out;
+  switch (outcome.end) {
+    case solve::RunEnd::Completed:
+      return 0;
+    case solve::RunEnd::Interrupted: {
+      const int sig = stop_signal().load();
+      std::cerr << "bondsim: interrupted by " << signal_name(sig) << " at t = " << outcome.t_reached
+                << " s; " << rows << "\n";
+      return 128 + sig;
+    }
+    case solve::RunEnd::Failed:
+      std::cerr << "bondsim: error: " << outcome.message << "; " << rows << "\n";
+      return 1;
+  }
+  return 1;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, int& exit_code) {
+  auto a = std::make_shared<RunArgs>();
+  CLI::App* sub = app.add_subcommand("run", "simulate a model and stream its outputs to a CSV file");
+  add_model_args(*sub, a->model);
+  sub->add_option("--t-end", a->overrides.t_end, "end time, s (default: the model's run t_end)");
+  sub->add_option("--output-interval", a->overrides.output_interval,
+                  "time between output rows, s (default: the model's, else t_end/1000)");
+  sub->add_option("--rtol", a->overrides.rtol, "relative tolerance (default: the model's, else 1e-6)");
+  sub->add_option("--atol", a->overrides.atol, "absolute tolerance (default: the model's, else 1e-8)");
+  sub->add_option("--out", a->out, "CSV file for the results (t_s and the model's outputs)")
+      ->required();
+  sub->add_flag("--stats", a->stats, "print solver statistics when the run ends");
+  sub->add_option("--linear-solver", a->linear, "auto (by size), dense or klu")
+      ->check(CLI::IsMember({"auto", "dense", "klu"}));
+  sub->add_option("--sparse-threshold", a->sparse_threshold,
+                  "with auto: use KLU from this many unknowns on");
+  sub->callback([a, &exit_code] { exit_code = run_command(*a); });
+}
+
+}  // namespace bondsim::cli

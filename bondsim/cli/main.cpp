@@ -1,0 +1,27 @@
+// The `bondsim` program: bond-graph models simulated with SUNDIALS IDA.
+#include <iostream>
+
+#include "bondsim/cli/commands.h"
+#include "bondsim/dae/diagnostic.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"bondsim: bond-graph models (text files) simulated as DAEs with SUNDIALS IDA"};
+  app.require_subcommand(1);
+  int exit_code = 0;
+  // One line per subcommand (see commands.h).
+  bondsim::cli::add_run_command(app, exit_code);
+  bondsim::cli::add_check_command(app, exit_code);
+  bondsim::cli::add_plot_command(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const bondsim::dae::ModelError& e) {
+    std::cerr << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "bondsim: error: " << e.what() << "\n";
+    return 1;
+  }
+  return exit_code;
+}

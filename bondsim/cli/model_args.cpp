@@ -1,0 +1,32 @@
+#include "bondsim/cli/model_args.h"
+
+#include <charconv>
+#include <stdexcept>
+
+namespace bondsim::cli {
+
+void add_model_args(CLI::App& sub, ModelArgs& args) {
+  sub.add_option("MODEL", args.model,
+                 "model file: PATH, PATH.bgm or PATH/<basename>.bgm (e.g. models/abb_irb1600)")
+      ->required();
+  sub.add_option("--lib", args.libs, "extra folder for the model's imports (repeatable)");
+  sub.add_option("--set", args.sets, "override a parameter: path=value (repeatable)");
+}
+
+graph::LoadOptions load_options(const ModelArgs& args) {
+  graph::LoadOptions o;
+  for (const auto& d : args.libs) o.library_path.emplace_back(d);
+  for (const auto& s : args.sets) {
+    const auto eq = s.find('=');
+    double v = 0.0;
+    const char* b = eq == std::string::npos ? nullptr : s.data() + eq + 1;
+    const char* e = s.data() + s.size();
+    const auto r = b ? std::from_chars(b, e, v) : std::from_chars_result{nullptr, std::errc::invalid_argument};
+    if (eq == std::string::npos || eq == 0 || r.ec != std::errc() || r.ptr != e)
+      throw std::runtime_error("--set: '" + s + "', expected path=number (e.g. --set spring.k=80)");
+    o.parameter_overrides[s.substr(0, eq)] = v;
+  }
+  return o;
+}
+
+}  // namespace bondsim::cli
