@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -107,28 +108,39 @@ TEST(ShippedParts, GeneratorReproducesTheCommittedFilesByteForByte) {
   fs::remove_all(out);
 }
 
-TEST(ShippedParts, EveryPartIsClosedOutwardAndFreeOfOverlap) {
-  for (const auto& name : kAllParts) {
-    SCOPED_TRACE(name);
-    const TriangleSoup s = part(name);
-    ASSERT_NO_THROW((void)closed_shells(s));
-    const double volume = mass_properties(s, 1.0).volume;  // throws if a shell faces inward
-    for (int axis = 0; axis < 3; ++axis) {
-      SCOPED_TRACE("rays along axis " + std::to_string(axis));
-      const auto census = cast_rays(s, axis, 256);
-      EXPECT_TRUE(census.ends_outside);
-      // Solids only touch: any stretch inside two of them is float rounding of a shared
-      // face (coordinates ~1000 in single precision: 6e-5), never real overlap.
-      EXPECT_LT(census.longest_overlap, 1e-3);
-      EXPECT_LT(census.longest_negative, 1e-3);
-      // The midpoint rule errs only in the cells a projected edge cuts; at 256 cells
-      // across, those cover under 2% of the footprint for these parts (their smallest
-      // features are ~1/20 of their extent) and err by at most their own depth, so
-      // 2% of the volume bounds it, and a doubled region (overlap) would exceed it.
-      EXPECT_NEAR(census.inside_volume, volume, 0.02 * volume);
-    }
+// One test per part, so that ctest runs them side by side (the ray census is the
+// suite's slowest check: ~1 s per part under the sanitizers).
+class EveryPart : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryPart, IsClosedOutwardAndFreeOfOverlap) {
+  const TriangleSoup s = part(GetParam());
+  ASSERT_NO_THROW((void)closed_shells(s));
+  const double volume = mass_properties(s, 1.0).volume;  // throws if a shell faces inward
+  for (int axis = 0; axis < 3; ++axis) {
+    SCOPED_TRACE("rays along axis " + std::to_string(axis));
+    const auto census = cast_rays(s, axis, 256);
+    EXPECT_TRUE(census.ends_outside);
+    // Solids only touch: a stretch inside two of them can only be float rounding of a
+    // shared face (coordinates ~1000 in single precision: ~6e-5), never real overlap.
+    EXPECT_LT(census.longest_overlap, 1e-3);
+    EXPECT_LT(census.longest_negative, 1e-3);
+    // The midpoint rule errs only in the cells a projected edge cuts, so its error is
+    // first order in the cell size: measured on these parts it is at most 0.9% at 256
+    // cells (the Base, whose 4.16 mm plates are the thinnest feature against its
+    // extent) and about 4 times that at 64.  2% is that worst case with a factor 2 to
+    // spare; an overlap would add its whole volume (and trip the check above).
+    EXPECT_NEAR(census.inside_volume, volume, 0.02 * volume);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(ShippedParts, EveryPart, ::testing::ValuesIn(kAllParts),
+                         [](const ::testing::TestParamInfo<std::string>& param) {
+                           std::string id = param.param;
+                           for (char& c : id) {
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           }
+                           return id;
+                         });
 
 TEST(ShippedParts, GroundSurfaceIsThePlaneOfTable2) {
   // Table 2 places Ground at (shift x 173.648): its surface must be the part's x = 0
