@@ -202,7 +202,7 @@ void Elaborator::statement_equations(Instance& inst) {
         const Value v = eval(*s.value, inst);
         const std::string column = inst.sub(s.name);
         if (!v.is_scalar())
-          throw ModelError(s.value->loc, "found " + shape_text(v) + " for result column " + column +
+          throw ModelError(lang::first_loc(*s.value), "found " + shape_text(v) + " for result column " + column +
                                              ", expected a scalar (one output per column, e.g. " + s.name + "_x)");
         if (column == "t_s" || !columns_.insert(column).second)
           throw ModelError(s.name_loc, "found a second result column " + column + ", expected unique column names" +
@@ -241,7 +241,7 @@ void Elaborator::run_defaults(Instance& inst, const Stmt& s) {
       throw ModelError(a.loc, "found unknown run setting '" + a.name +
                                   "', expected one of: t_end, output_interval, rtol, atol, max_step");
     if (!(v > 0.0) || !std::isfinite(v))
-      throw ModelError(a.value->loc, "found " + std::to_string(v) + " for run setting " + a.name + ", expected a positive number");
+      throw ModelError(lang::first_loc(*a.value), "found " + std::to_string(v) + " for run setting " + a.name + ", expected a positive number");
     if (slot->has_value()) throw ModelError(a.loc, "found a second value for run setting " + a.name + ", expected one");
     *slot = v;
   }
@@ -254,13 +254,13 @@ void Elaborator::ipc_block(Instance& inst, const Stmt& s) {
     if (a.name == "server") {
       const Value v = eval_const(*a.value, inst, "the ipc server");
       if (!v.is_string)
-        throw ModelError(a.value->loc, "found " + shape_text(v) + " as the ipc server, expected a string: "
+        throw ModelError(lang::first_loc(*a.value), "found " + shape_text(v) + " as the ipc server, expected a string: "
                                        "\"\" (this computer, named pipes) or \"HOST:PORT\" (TCP)");
       spec.server = v.str;
     } else if (a.name == "interval") {
       spec.interval = eval_number(*a.value, inst, "the ipc exchange interval");
       if (!(spec.interval >= 0.0))
-        throw ModelError(a.value->loc, "found a negative ipc interval, expected seconds >= 0 (0: every output)");
+        throw ModelError(lang::first_loc(*a.value), "found a negative ipc interval, expected seconds >= 0 (0: every output)");
     } else {
       throw ModelError(a.loc, "found unknown ipc setting '" + a.name + "', expected server or interval");
     }
@@ -271,7 +271,7 @@ void Elaborator::ipc_block(Instance& inst, const Stmt& s) {
         throw ModelError(snd.loc, "found a second send '" + snd.name + "', expected unique names");
     const Value v = eval(*snd.value, inst);
     if (!v.is_scalar())
-      throw ModelError(snd.value->loc, "found " + shape_text(v) + " sent as " + snd.name + ", expected a scalar");
+      throw ModelError(lang::first_loc(*snd.value), "found " + shape_text(v) + " sent as " + snd.name + ", expected a scalar");
     spec.sends.push_back({snd.name, v.e[0]});
   }
   for (const lang::Arg& r : s.receives) {

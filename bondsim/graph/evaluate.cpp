@@ -268,7 +268,7 @@ Value Elaborator::eval_input(Instance& scope, Symbol& sym, const std::string& na
     const int rows = eval_int(*decl.shape[0], scope, "the size of input " + scope.sub(name), 1);
     const int cols = decl.shape.size() > 1 ? eval_int(*decl.shape[1], scope, "the size of input " + scope.sub(name), 1) : 1;
     if (v.is_string || v.rows != rows || v.cols != cols)
-      throw ModelError(sym.bound ? sym.bound->loc : decl.value->loc,
+      throw ModelError(lang::first_loc(sym.bound ? *sym.bound : *decl.value),
                        "found " + shape_text(v) + " for input " + scope.sub(name) + ", expected " +
                            shape_text(rows, cols));
   }
@@ -318,12 +318,12 @@ Value Elaborator::eval_matrix(const Expr& e, Instance& scope) {
     for (const auto& x : row) {
       const Value v = eval(*x, scope);
       if (!v.is_scalar())
-        throw ModelError(x->loc, "found " + shape_text(v) + " inside [...], expected scalars "
+        throw ModelError(lang::first_loc(*x), "found " + shape_text(v) + " inside [...], expected scalars "
                                  "(build from vectors with hcat(...) or vcat(...))");
       rows.back().push_back(v.e[0]);
     }
     if (rows.back().size() != rows.front().size())
-      throw ModelError(row.front()->loc, "found a row of " + std::to_string(rows.back().size()) +
+      throw ModelError(lang::first_loc(*row.front()), "found a row of " + std::to_string(rows.back().size()) +
                                              " entries, expected " + std::to_string(rows.front().size()) +
                                              " like the first row");
   }
@@ -344,7 +344,7 @@ Value Elaborator::integral(const Expr& call, Instance& scope) {
   alg_.require_numeric(u, "the rate of integral()", call.args[0]->loc);
   const Value x0 = eval_const(*call.args[1], scope, "the initial value of integral()");
   if (!x0.is_scalar() && !x0.same_shape(u))
-    throw ModelError(call.args[1]->loc, "found " + shape_text(x0) + " as the initial value of integral() of " +
+    throw ModelError(lang::first_loc(*call.args[1]), "found " + shape_text(x0) + " as the initial value of integral() of " +
                                             shape_text(u) + ", expected the same shape or a scalar");
   std::string name;
   if (auto it = integral_names_.find(&call); it != integral_names_.end()) name = it->second;

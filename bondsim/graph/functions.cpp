@@ -34,7 +34,7 @@ Value Elaborator::eval_call(const Expr& e, Instance& scope) {
                                   ", expected " + signature);
   };
   auto arg = [&](std::size_t i) { return eval(*e.args[i], scope); };
-  auto loc = [&](std::size_t i) { return e.args[i]->loc; };
+  auto loc = [&](std::size_t i) { return lang::first_loc(*e.args[i]); };
   auto vector_arg = [&](std::size_t i, int len, const char* what) {
     Value v = arg(i);
     alg_.require_numeric(v, std::string(what) + " of " + f, loc(i));

@@ -400,12 +400,12 @@ void Elaborator::declare_variable(Instance& inst, const Stmt& s) {
     const Value v = eval_const(*s.value, inst,
                                std::string(s.kind == StmtKind::State ? "the initial value" : "the start guess") +
                                    " of " + path);
-    alg_.require_numeric(v, "the initial value of " + path, s.value->loc);
+    alg_.require_numeric(v, "the initial value of " + path, lang::first_loc(*s.value));
     if (!shaped) {
       rows = v.rows;
       cols = v.cols;
     } else if (!v.is_scalar() && (v.rows != rows || v.cols != cols)) {
-      throw ModelError(s.value->loc, "found " + shape_text(v) + " as the initial value of " + path +
+      throw ModelError(lang::first_loc(*s.value), "found " + shape_text(v) + " as the initial value of " + path +
                                          ", expected " + shape_text(rows, cols) + " (or a scalar)");
     }
     start = constant_values(sys_.pool, v);

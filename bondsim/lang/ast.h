@@ -46,6 +46,16 @@ struct Expr {
   bool row_form = false;                   // Matrix written with ';' (a matrix, not a vector)
 };
 
+// Where an expression's text begins (a binary expression's own loc is its operator).
+inline const SourceLoc& first_loc(const Expr& e) {
+  const Expr* x = &e;
+  while ((x->kind == ExprKind::Binary || x->kind == ExprKind::Index || x->kind == ExprKind::Member ||
+          x->kind == ExprKind::Transpose || x->kind == ExprKind::Range) &&
+         !x->args.empty())
+    x = x->args[0].get();
+  return x->loc;
+}
+
 // `name = value` in an argument list; name is empty for a positional argument.
 struct Arg {
   std::string name;

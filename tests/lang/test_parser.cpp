@@ -192,6 +192,7 @@ TEST(Parser, SyntaxErrorsWithLineAndColumn) {
   expect_syntax_error("model m { ipc { other x; } }", 1, 17, "'other'", "'send', 'receive' or '}'");
   expect_syntax_error("model m { signal s = []; }", 1, 23, "']'", "at least one element");
   expect_syntax_error("model m { port p [3, 3]; }", 1, 16, "a matrix shape", "one dimension");
+  expect_syntax_error("model m { output y = (1:2); }", 1, 24, "':'", "')'");  // ranges only inside v[...]
 }
 
 }  // namespace
