@@ -368,8 +368,8 @@ Value Elaborator::registry_call(const Expr& e, Instance& scope) {
                             "(sin, cos, cross, skew, ...) or a registered builtin");
   const int n = static_cast<int>(e.args.size());
   if (n < b->min_args || n > b->max_args)
-    throw ModelError(e.loc, "found " + std::to_string(n) + " arguments to " + e.text + ", expected " +
-                                b->signature);
+    throw ModelError(e.loc, "found " + std::to_string(n) + (n == 1 ? " argument" : " arguments") + " to " +
+                                e.text + ", expected " + b->signature);
   std::vector<BuiltinArg> args;
   for (int i = 0; i < n; ++i) {
     const Expr& a = *e.args[static_cast<std::size_t>(i)];

@@ -1,0 +1,77 @@
+// The total time derivative der() of expressions: along a known trajectory y(t), the
+// symbolic d/dt f(t, y(t)) evaluated with y' = dy/dt must match a central difference
+// of f(t, y(t)).  Step h = 1e-5: the difference's truncation error is ~h^2 f''' ~ 1e-10
+// and its rounding ~1e-16/h ~ 1e-11, so 1e-8 is a safe bound that still catches any
+// wrong derivative rule (those are off by O(1)).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "bondsim/dae/expr.h"
+#include "bondsim/graph/time_derivative.h"
+
+namespace {
+
+using bondsim::dae::ExprId;
+using bondsim::dae::ExprPool;
+using bondsim::dae::Op;
+
+// y0(t) = sin(2t) + 1.5, y1(t) = exp(-t/3) + 0.2  (both stay inside every domain below)
+double y0(double t) { return std::sin(2 * t) + 1.5; }
+double y1(double t) { return std::exp(-t / 3) + 0.2; }
+double dy0(double t) { return 2 * std::cos(2 * t); }
+double dy1(double t) { return -std::exp(-t / 3) / 3; }
+
+void check(const std::function<ExprId(ExprPool&, ExprId, ExprId, ExprId)>& build, const char* what) {
+  ExprPool P;
+  const ExprId a = P.var(0), b = P.var(1), t = P.time();
+  const ExprId f = build(P, a, b, t);
+  bondsim::graph::TimeDerivative ddt(P);
+  const ExprId df = ddt(f);
+  for (double tt : {0.1, 0.7, 1.3, 2.9}) {
+    const double h = 1e-5;
+    auto at = [&](double s) {
+      const double y[2] = {y0(s), y1(s)};
+      return bondsim::dae::evaluate(P, f, s, y, nullptr, nullptr);
+    };
+    const double y[2] = {y0(tt), y1(tt)}, yp[2] = {dy0(tt), dy1(tt)};
+    const double symbolic = bondsim::dae::evaluate(P, df, tt, y, yp, nullptr);
+    const double numeric = (at(tt + h) - at(tt - h)) / (2 * h);
+    EXPECT_NEAR(symbolic, numeric, 1e-8) << what << " at t = " << tt;
+  }
+}
+
+TEST(TimeDerivative, EveryOperatorAgainstCentralDifferences) {
+  check([](ExprPool& P, ExprId a, ExprId b, ExprId) { return P.mul(a, b); }, "a*b");
+  check([](ExprPool& P, ExprId a, ExprId b, ExprId) { return P.div(a, b); }, "a/b");
+  check([](ExprPool& P, ExprId a, ExprId b, ExprId) { return P.sub(P.neg(a), b); }, "-a-b");
+  check([](ExprPool& P, ExprId a, ExprId, ExprId t) { return P.add(P.mul(t, t), a); }, "t^2+a");
+  check([](ExprPool& P, ExprId a, ExprId, ExprId) { return P.binary(Op::Pow, a, P.constant(3.5)); }, "a^3.5");
+  check([](ExprPool& P, ExprId a, ExprId b, ExprId) { return P.binary(Op::Pow, a, b); }, "a^b");
+  for (Op op : {Op::Sqrt, Op::Exp, Op::Log, Op::Sin, Op::Cos, Op::Atan, Op::Sinh, Op::Cosh, Op::Tanh, Op::Abs})
+    check([op](ExprPool& P, ExprId a, ExprId, ExprId) { return P.unary(op, a); }, bondsim::dae::op_name(op));
+  // tan of a/2: a runs over (0.5, 2.5), which would cross tan's pole at pi/2.
+  check([](ExprPool& P, ExprId a, ExprId, ExprId) { return P.unary(Op::Tan, P.mul(P.constant(0.5), a)); }, "tan");
+  for (Op op : {Op::Asin, Op::Acos})  // b stays in (0.2, 1.2): scale into (-1, 1)
+    check([op](ExprPool& P, ExprId, ExprId b, ExprId) { return P.unary(op, P.mul(P.constant(0.7), b)); },
+          bondsim::dae::op_name(op));
+  check([](ExprPool& P, ExprId a, ExprId b, ExprId) { return P.binary(Op::Atan2, a, b); }, "atan2");
+  check([](ExprPool& P, ExprId a, ExprId b, ExprId) { return P.binary(Op::Min, a, P.mul(P.constant(3), b)); }, "min");
+  check([](ExprPool& P, ExprId a, ExprId b, ExprId) { return P.binary(Op::Max, a, P.mul(P.constant(3), b)); }, "max");
+  check([](ExprPool& P, ExprId a, ExprId b, ExprId) {
+    return P.select(P.binary(Op::Gt, a, P.constant(1.5)), P.mul(a, a), P.unary(Op::Sin, b));
+  }, "if");
+  check([](ExprPool& P, ExprId a, ExprId, ExprId) { return P.mul(P.unary(Op::Sign, a), a); }, "sign(a)*a");
+}
+
+TEST(TimeDerivative, InputsAreConstantAndDerIsRejected) {
+  ExprPool P;
+  bondsim::graph::TimeDerivative ddt(P);
+  EXPECT_EQ(ddt(P.input(0)), P.zero());
+  EXPECT_EQ(ddt(P.constant(4)), P.zero());
+  EXPECT_EQ(ddt(P.var(3)), P.der(3));
+  EXPECT_THROW(ddt(P.mul(P.der(0), P.var(1))), std::domain_error);
+}
+
+}  // namespace
