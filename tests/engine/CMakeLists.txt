@@ -1,0 +1,16 @@
+# engine/: the issue's end-to-end model tests (model files in models/ through the front
+# end and the solver, against analytic solutions), and the bondsim program itself.
+add_executable(test_engine_models
+  test_mass_spring_damper.cpp
+  test_tf_gy_chain.cpp
+  test_junction_network.cpp
+  test_dc_motor_gear.cpp
+  test_scotch_yoke.cpp
+  test_flow_driven_inertia.cpp
+  test_bouncing_mass.cpp
+)
+target_link_libraries(test_engine_models PRIVATE bondsim_graph bondsim_solve GTest::gtest_main)
+target_compile_definitions(test_engine_models PRIVATE
+  BONDSIM_ENGINE_MODELS="${CMAKE_CURRENT_SOURCE_DIR}/models")
+bondsim_defaults(test_engine_models)
+gtest_discover_tests(test_engine_models DISCOVERY_TIMEOUT 60)

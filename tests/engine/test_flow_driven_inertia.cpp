@@ -1,0 +1,27 @@
+// tests/engine/models/flow_driven_inertia.bgm: the higher-index case of the issue.  The
+// flow source dictates the inertia's velocity; the model's p0 = 0 contradicts it and
+// initialisation must move it (and warn); the source effort is e = m f' + c f.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/engine/engine_run.h"
+
+using namespace bondsim::test;
+
+TEST(FlowDrivenInertia, MomentumIsDictatedAndTheEffortFollows) {
+  const EngineRun r = run_model("flow_driven_inertia.bgm");
+  ASSERT_EQ(r.outcome.end, bondsim::solve::RunEnd::Completed) << r.outcome.message;
+  const double A = 0.7, w = 3, m = 2, c = 0.5;
+  // Measured at rtol 1e-10: 1.3e-9 m/s, 2.6e-9 N s, 1.0e-9 N; bounds two decades above.
+  EXPECT_LT(max_error(r.rec, "v_mps", [&](double t) { return A * std::cos(w * t); }), 1e-7);
+  EXPECT_LT(max_error(r.rec, "p_Ns", [&](double t) { return m * A * std::cos(w * t); }), 2e-7);
+  EXPECT_LT(max_error(r.rec, "e_N",
+                      [&](double t) { return -m * A * w * std::sin(w * t) + c * A * std::cos(w * t); }),
+            1e-7);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("changed to 0.7"), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.warnings[0].find("flow_driven_inertia.bgm:"), std::string::npos) << r.warnings[0];
+  EXPECT_EQ(r.analysis.max_differentiations, 1u);
+  EXPECT_LT(r.stats.constraint_drift, 1e-7);
+}

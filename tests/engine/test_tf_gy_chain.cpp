@@ -1,0 +1,33 @@
+// tests/engine/models/tf_gy_chain.bgm: an effort source through TF (m1), GY (r), TF (m2)
+// onto a mass with a damper.  Through the gyrator the source's effort fixes the
+// mass's velocity, v = e0 m2 / (m1 r), and the source's flow follows from the load:
+// src.f = m2 (M v' + c v) / (m1 r).  Power is conserved along the chain.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/engine/engine_run.h"
+
+using namespace bondsim::test;
+
+TEST(TfGyChain, VelocityAndSourceFlowMatchTheChainAlgebra) {
+  const EngineRun r = run_model("tf_gy_chain.bgm");
+  ASSERT_EQ(r.outcome.end, bondsim::solve::RunEnd::Completed) << r.outcome.message;
+  const double E = 2.0, w = 1.5, m1 = 0.5, m2 = 4.0, gr = 2.5, M = 3.0, c = 0.7;
+  const double K = m2 / (m1 * gr);
+  auto v = [&](double t) { return K * E * std::sin(w * t); };
+  auto dv = [&](double t) { return K * E * w * std::cos(w * t); };
+  auto src_f = [&](double t) { return m2 * (M * dv(t) + c * v(t)) / (m1 * gr); };
+  // The mass's momentum is dictated (index 2): it is integrated from the differentiated
+  // chain relation, so v carries IDA's global error, measured 5.6e-8 on an amplitude of
+  // 6.4 m/s; src.f (algebraic in v and v') 1.3e-7, gy.p1.e 3.5e-8.  Bounds ~5x above.
+  EXPECT_LT(max_error(r.rec, "v_mps", v), 3e-7);
+  EXPECT_LT(max_error(r.rec, "src_f", src_f), 1e-6);
+  EXPECT_LT(max_error(r.rec, "gy_p1_e", [&](double t) { return gr * v(t) / m2; }), 2e-7);
+  // TF and GY conserve power exactly, so source and load power agree to rounding.
+  double worst = 0;
+  for (std::size_t i = 0; i < r.rec.t.size(); ++i)
+    worst = std::max(worst, std::fabs(r.rec.at(i, "P_src_W") - r.rec.at(i, "P_load_W")));
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_GT(r.analysis.differentiated, 0u);
+}
