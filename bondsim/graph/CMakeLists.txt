@@ -6,6 +6,7 @@ add_library(bondsim_graph
   equations.cpp
   evaluate.cpp
   functions.cpp
+  graphviz.cpp
   instantiate.cpp
   load_model.cpp
   ports.cpp

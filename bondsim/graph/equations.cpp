@@ -194,8 +194,7 @@ void Elaborator::statement_equations(Instance& inst) {
       case StmtKind::Equation: {
         const Value lhs = eval(*s.lhs, inst);
         const Value rhs = eval(*s.value, inst);
-        add_equation(lhs, rhs, (inst.path.empty() ? inst.type : inst.path) + ": equation at line " +
-                                   std::to_string(s.loc.line), s.loc);
+        add_equation(lhs, rhs, (inst.path.empty() ? inst.type : inst.path) + ": equation", s.loc);
         break;
       }
       case StmtKind::Output: {
