@@ -133,6 +133,12 @@ AliasResult eliminate_aliases(const System& sys, ExprPool& pool) {
 
   AliasSets sets(nv);
   std::vector<bool> consumed(sys.eqs.size(), false);
+  // by_equation[v]: the equation that eliminated v and what v was tied to then.
+  std::vector<std::int64_t> by_equation(nv, -1), tied_to(nv, -1);
+  auto record = [&](std::uint32_t gone, std::size_t eq, std::int64_t to) {
+    by_equation[gone] = static_cast<std::int64_t>(eq);
+    tied_to[gone] = to;
+  };
   auto score = [&](std::uint32_t v) {
     return (differentiated[v] ? 2 : 0) + (res.vars[v].start_fixed ? 1 : 0);
   };
@@ -154,6 +160,7 @@ AliasResult eliminate_aliases(const System& sys, ExprPool& pool) {
       if (res.vars[X].start_fixed && res.vars[X].start != value)
         warn_start(X, "the model fixes it to " + number(value));
       sets.set(X, {kConst, 0.0, value});
+      record(X, i, -1);
       consumed[i] = true;
       continue;
     }
@@ -164,6 +171,7 @@ AliasResult eliminate_aliases(const System& sys, ExprPool& pool) {
       if (res.vars[X].start_fixed && res.vars[X].start != value)
         warn_start(X, "the model fixes it to " + number(value));
       sets.set(X, {kConst, 0.0, value});
+      record(X, i, static_cast<std::int64_t>(*eq->rhs));
       consumed[i] = true;
       continue;
     }
@@ -188,6 +196,7 @@ AliasResult eliminate_aliases(const System& sys, ExprPool& pool) {
     }
     differentiated[kept] = differentiated[kept] || differentiated[gone];
     sets.set(gone, {kept, s2, c2});
+    record(gone, i, kept);
     consumed[i] = true;
   }
 
@@ -205,7 +214,17 @@ AliasResult eliminate_aliases(const System& sys, ExprPool& pool) {
     if (differentiated[Y] || der_alias[Y]) continue;
     // scale_y * Y + off_y = sigma * scale_x * der(X)
     der_alias[Y] = Affine{X, eq->sigma * ax.scale / ay.scale, -ay.offset / ay.scale};
+    record(Y, i, X);
     consumed[i] = true;
+  }
+
+  res.eliminated_by.resize(nv);
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    std::int64_t u = v;
+    for (std::size_t guard = 0; u >= 0 && by_equation[static_cast<std::size_t>(u)] >= 0 && guard <= nv; ++guard) {
+      res.eliminated_by[v].push_back(static_cast<std::size_t>(by_equation[static_cast<std::size_t>(u)]));
+      u = tied_to[static_cast<std::size_t>(u)];
+    }
   }
 
   // The value of every unknown in terms of the survivors.

@@ -29,6 +29,9 @@ struct AliasResult {
   std::vector<std::size_t> kept;    // indices of the equations that remain
   std::vector<ExprId> residuals;    // their residuals after substitution (parallel to kept)
   std::vector<std::size_t> removed; // indices of the alias equations
+  // Per variable: the alias equations that eliminated it, along its chain of aliases to
+  // the survivor (empty if kept).  Diagnostics show them with the equations they fed.
+  std::vector<std::vector<std::size_t>> eliminated_by;
   std::vector<std::string> warnings;
   std::size_t eliminated_count() const;
 };

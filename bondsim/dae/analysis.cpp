@@ -97,7 +97,20 @@ IndexOneDae analyse(const System& sys) {
   for (std::size_t r = 0; r < g.rows; ++r) {
     const Equation& e = sys.eqs[alias.kept[r]];
     eq_info[r] = {e.origin, e.where,
-                  "0 = " + shorten(pool.to_string(alias.residuals[r], model_leaf_name))};
+                  "0 = " + shorten(pool.to_string(alias.residuals[r], model_leaf_name)), {}};
+    {
+      std::vector<ExprId> original;
+      leaves.collect(e.residual, [](Op op) { return op == Op::Var || op == Op::Der; }, original);
+      std::vector<std::size_t> used;
+      for (ExprId l : original)
+        for (std::size_t a : alias.eliminated_by[pool.node(l).a])
+          if (std::find(used.begin(), used.end(), a) == used.end()) used.push_back(a);
+      std::sort(used.begin(), used.end());
+      for (std::size_t a : used)
+        eq_info[r].through.push_back(
+            {sys.eqs[a].origin, sys.eqs[a].where,
+             "0 = " + shorten(pool.to_string(sys.eqs[a].residual, model_leaf_name)), {}});
+    }
     std::vector<ExprId> ls;
     leaves.collect(alias.residuals[r], [](Op op) { return op == Op::Var || op == Op::Der; }, ls);
     for (ExprId l : ls) {

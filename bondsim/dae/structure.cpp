@@ -18,6 +18,10 @@ std::string location(const SourceLoc& w) {
   return s + " ";
 }
 
+std::string count(std::size_t n, const char* word) {
+  return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
+}
+
 std::string names(const std::vector<std::uint32_t>& cols, const std::vector<UnknownInfo>& u) {
   std::string s;
   for (std::size_t i = 0; i < cols.size(); ++i) {
@@ -39,15 +43,29 @@ void list_equations(const std::vector<std::uint32_t>& rows, const Bipartite& g,
     std::string n = location(e.where) + "equation of " + e.origin + ": " + e.text;
     if (g.row_cols[rows[i]].empty()) n += "  (no unknown left in it: redundant or contradictory)";
     notes.push_back(std::move(n));
+    for (const EquationInfo& a : e.through)
+      notes.push_back("  " + location(a.where) + "equation of " + a.origin + ": " + a.text +
+                      " (an alias substituted into the one above)");
   }
 }
 
-SourceLoc first_location(const std::vector<std::uint32_t>& rows,
-                         const std::vector<EquationInfo>& eqs) {
-  for (std::uint32_t r : rows)
-    if (!eqs[r].where.file.empty()) return eqs[r].where;
-  return rows.empty() ? SourceLoc{} : eqs[rows.front()].where;
+// The earliest source location among the rows and the aliases they went through: the
+// first place in the model text where the conflict shows.
+SourceLoc earliest(const std::vector<std::uint32_t>& rows, const std::vector<EquationInfo>& eqs) {
+  SourceLoc best;
+  auto consider = [&](const SourceLoc& w) {
+    if (w.file.empty()) return;
+    if (best.file.empty() || (w.file == best.file && (w.line < best.line ||
+                                                      (w.line == best.line && w.column < best.column))))
+      best = w;
+  };
+  for (std::uint32_t r : rows) {
+    consider(eqs[r].where);
+    for (const EquationInfo& a : eqs[r].through) consider(a.where);
+  }
+  return best;
 }
+
 
 }  // namespace
 
@@ -61,10 +79,9 @@ Matching check_structure(const Bipartite& g, const std::vector<EquationInfo>& eq
                         " equations, " + std::to_string(g.cols) + " unknowns): ";
   SourceLoc where;
   if (!p.over_rows.empty()) {
-    message += std::to_string(p.over_rows.size()) + " equations constrain only " +
-               std::to_string(p.over_cols.size()) + " unknowns (" + names(p.over_cols, unknowns) +
-               ")";
-    where = first_location(p.over_rows, eqs);
+    message += count(p.over_rows.size(), "equation") + " constrain only " +
+               count(p.over_cols.size(), "unknown") + " (" + names(p.over_cols, unknowns) + ")";
+    where = earliest(p.over_rows, eqs);
     notes.push_back("over-determined equations:");
     list_equations(p.over_rows, g, eqs, notes);
   }
@@ -72,13 +89,13 @@ Matching check_structure(const Bipartite& g, const std::vector<EquationInfo>& eq
     if (!p.over_rows.empty()) message += "; and ";
     message += "unknowns not determined by any equation: " + names(p.unmatched_cols, unknowns);
     if (p.over_rows.empty()) {
-      where = first_location(p.under_rows, eqs);
+      where = earliest(p.under_rows, eqs);
       if (where.file.empty() && !p.unmatched_cols.empty())
         where = unknowns[p.unmatched_cols.front()].where;
     }
-    notes.push_back("under-determined part: " + std::to_string(p.under_rows.size()) +
-                    " equations for " + std::to_string(p.under_cols.size()) + " unknowns (" +
-                    names(p.under_cols, unknowns) + ")");
+    notes.push_back("under-determined part: " + count(p.under_rows.size(), "equation") + " for " +
+                    count(p.under_cols.size(), "unknown") + " (" + names(p.under_cols, unknowns) +
+                    ")");
     list_equations(p.under_rows, g, eqs, notes);
   }
   message += ", expected one equation for each unknown in every part of the model";

@@ -16,6 +16,9 @@ struct EquationInfo {
   std::string origin;  // element path and role
   SourceLoc where;
   std::string text;    // "0 = <residual>"
+  // Alias equations whose substitution shaped this one (they were removed before the
+  // check, but they are part of the conflict when this equation is in it).
+  std::vector<EquationInfo> through;
 };
 
 struct UnknownInfo {

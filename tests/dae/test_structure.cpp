@@ -48,7 +48,7 @@ TEST(Structure, UnderDeterminedUnknownsAreNamed) {
   const std::string msg = error_of(b.take());
   EXPECT_EQ(msg.rfind("test.bgm:11:5: error: structurally singular system", 0), 0u) << msg;
   EXPECT_NE(msg.find("(2 equations, 3 unknowns)"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("under-determined part: 1 equations for 2 unknowns (a.y, b.w)"),
+  EXPECT_NE(msg.find("under-determined part: 1 equation for 2 unknowns (a.y, b.w)"),
             std::string::npos)
       << msg;
 }

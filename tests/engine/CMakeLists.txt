@@ -14,3 +14,26 @@ target_compile_definitions(test_engine_models PRIVATE
   BONDSIM_ENGINE_MODELS="${CMAKE_CURRENT_SOURCE_DIR}/models")
 bondsim_defaults(test_engine_models)
 gtest_discover_tests(test_engine_models DISCOVERY_TIMEOUT 60)
+
+# The bondsim program itself, run as a child process.
+add_executable(test_engine_cli
+  test_cli.cpp
+  test_csv_streaming.cpp
+)
+target_link_libraries(test_engine_cli PRIVATE GTest::gtest_main)
+target_include_directories(test_engine_cli PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_engine_cli PRIVATE
+  BONDSIM_ENGINE_MODELS="${CMAKE_CURRENT_SOURCE_DIR}/models"
+  BONDSIM_EXE="$<TARGET_FILE:bondsim>")
+add_dependencies(test_engine_cli bondsim)
+bondsim_defaults(test_engine_cli)
+gtest_discover_tests(test_engine_cli DISCOVERY_TIMEOUT 60)
+
+# Result sinks and plots.
+add_executable(test_engine_io
+  test_csv_sink.cpp
+  test_plot.cpp
+)
+target_link_libraries(test_engine_io PRIVATE bondsim_sinks bondsim_plot GTest::gtest_main)
+bondsim_defaults(test_engine_io)
+gtest_discover_tests(test_engine_io DISCOVERY_TIMEOUT 60)
