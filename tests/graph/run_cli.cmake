@@ -1,0 +1,20 @@
+# Runs one command-line test: cmake -DCMD="prog|arg|..." -DEXPECT_RC=N -DEXPECT_REGEX=RE
+# [-DEXPECT_FILE=path] [-DENV_PATH=...] -P run_cli.cmake.  Checks the exit status, that
+# stdout+stderr match the regex, and that the file was written.
+string(REPLACE "|" ";" cmd "${CMD}")
+if(DEFINED EXPECT_FILE)
+  file(REMOVE "${EXPECT_FILE}")
+endif()
+if(DEFINED ENV_PATH)
+  set(ENV{PATH} "${ENV_PATH}")
+endif()
+execute_process(COMMAND ${cmd} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc STREQUAL "${EXPECT_RC}")
+  message(FATAL_ERROR "exit status ${rc}, expected ${EXPECT_RC}\nstdout:\n${out}\nstderr:\n${err}")
+endif()
+if(NOT "${out}${err}" MATCHES "${EXPECT_REGEX}")
+  message(FATAL_ERROR "output does not match '${EXPECT_REGEX}'\nstdout:\n${out}\nstderr:\n${err}")
+endif()
+if(DEFINED EXPECT_FILE AND NOT EXISTS "${EXPECT_FILE}")
+  message(FATAL_ERROR "${EXPECT_FILE} was not written")
+endif()
