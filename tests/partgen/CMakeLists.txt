@@ -26,3 +26,18 @@ target_compile_definitions(test_shipped_parts PRIVATE
 add_dependencies(test_shipped_parts bondsim-partgen)
 bondsim_defaults(test_shipped_parts)
 gtest_discover_tests(test_shipped_parts DISCOVERY_TIMEOUT 60)
+
+# The generator's command line: its list, and its errors (exit status and message).
+add_test(NAME partgen_cli_list COMMAND bondsim-partgen --list)
+set_tests_properties(partgen_cli_list PROPERTIES
+  PASS_REGULAR_EXPRESSION "IRB1600_X-120_m2004_rev0_01-6_Body6  IRB 1600 body 6: flange")
+add_test(NAME partgen_cli_unknown_part COMMAND bondsim-partgen --only Nope ${CMAKE_CURRENT_BINARY_DIR}/unused)
+set_tests_properties(partgen_cli_unknown_part PROPERTIES WILL_FAIL TRUE)
+add_test(NAME partgen_cli_unknown_part_message COMMAND bondsim-partgen --only Nope ${CMAKE_CURRENT_BINARY_DIR}/unused)
+set_tests_properties(partgen_cli_unknown_part_message PROPERTIES
+  PASS_REGULAR_EXPRESSION "error: unknown part 'Nope', expected one of --list")
+add_test(NAME partgen_cli_outdir_is_a_file COMMAND bondsim-partgen ${CMAKE_CURRENT_LIST_FILE})
+set_tests_properties(partgen_cli_outdir_is_a_file PROPERTIES
+  PASS_REGULAR_EXPRESSION "CMakeLists.txt: error: not a folder, expected a folder")
+add_test(NAME partgen_cli_outdir_is_a_file_fails COMMAND bondsim-partgen ${CMAKE_CURRENT_LIST_FILE})
+set_tests_properties(partgen_cli_outdir_is_a_file_fails PROPERTIES WILL_FAIL TRUE)

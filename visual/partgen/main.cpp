@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iostream>
 #include <set>
+#include <system_error>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> only;
   bool list = false;
   app.add_option("OUTDIR", out_dir, "folder to write NAME.stl into (created if missing)");
-  app.add_option("--only", only, "write only these parts (repeatable)");
+  app.add_option("--only", only, "write only this part (repeatable)")->allow_extra_args(false)->delimiter(',');
   app.add_flag("--list", list, "list the parts and exit");
   CLI11_PARSE(app, argc, argv);
 
@@ -47,8 +48,18 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  std::error_code ec;
+  if (fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec)) {
+    std::cerr << "bondsim-partgen: " << out_dir << ": error: not a folder, expected a folder to write the parts into\n";
+    return 1;
+  }
+  fs::create_directories(out_dir, ec);
+  if (ec) {
+    std::cerr << "bondsim-partgen: " << out_dir << ": error: cannot create the folder (" << ec.message()
+              << "), expected a writable place\n";
+    return 1;
+  }
   try {
-    fs::create_directories(out_dir);
     for (const auto& part : part_catalog()) {
       if (!wanted.empty() && !wanted.contains(part.name)) continue;
       const auto soup = part.build();
