@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -204,4 +205,37 @@ TEST(MeshFile, ObjWithoutFacesHasNoTriangles) {
   TempDir dir;
   write_text(dir.path() / "points.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nl 1 2\nl 2 3\n");
   expect_error_mentions(dir.path() / "points.obj", "expected a");
+}
+
+TEST(MeshFile, MirroringNodeTransformKeepsOutsideOutside) {
+  // A COLLADA scene whose node mirrors x: the triangle (0,0,0) (1,0,0) (0,1,0) faces +z
+  // in the mesh; mirrored, its corners are reversed in order, which would make it face
+  // -z, but a mirrored solid's faces keep facing out: the reader swaps two corners back.
+  TempDir dir;
+  write_text(dir.path() / "mirror.dae", R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="meter" meter="1"/><up_axis>Y_UP</up_axis></asset>
+  <library_geometries><geometry id="tri"><mesh>
+    <source id="pos"><float_array id="pa" count="9">0 0 0 1 0 0 0 1 0</float_array>
+      <technique_common><accessor source="#pa" count="3" stride="3">
+        <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+      </accessor></technique_common></source>
+    <vertices id="v"><input semantic="POSITION" source="#pos"/></vertices>
+    <triangles count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2</p></triangles>
+  </mesh></geometry></library_geometries>
+  <library_visual_scenes><visual_scene id="s"><node id="n">
+    <matrix>-1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1</matrix><instance_geometry url="#tri"/>
+  </node></visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>
+)");
+  const TriangleSoup s = read_mesh(dir.path() / "mirror.dae");
+  ASSERT_EQ(s.triangle_count(), 1u);
+  const auto& t = s.triangles[0];
+  const Eigen::Vector3d n =
+      (s.positions[t[1]] - s.positions[t[0]]).cross(s.positions[t[2]] - s.positions[t[0]]);
+  EXPECT_EQ(n, Eigen::Vector3d(0, 0, 1));
+  double min_x = 0.0;
+  for (const auto& p : s.positions) min_x = std::min(min_x, p.x());
+  EXPECT_EQ(min_x, -1.0);  // the corner (1, 0, 0) was mirrored to (-1, 0, 0)
 }
