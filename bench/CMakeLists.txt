@@ -1,1 +1,2 @@
 # bench/: benchmarks with reproducible commands (see README "Benchmarks").
+add_subdirectory(render)

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <tuple>
 
 #include "support/test_meshes.h"
 #include "visual/render/renderer.h"
@@ -58,10 +59,10 @@ struct Probe {
 
 }  // namespace
 
-class RendererProjection : public ::testing::TestWithParam<int> {};
+class RendererProjection : public ::testing::TestWithParam<std::tuple<int, bv::Lighting>> {};
 
 TEST_P(RendererProjection, BodiesAppearWhereTheirProjectionsFall) {
-  const int samples = GetParam();
+  const auto [samples, lighting] = GetParam();
   const bv::Scene scene = two_body_scene();
   const double angle = -30.0 * std::numbers::pi / 180.0;  // the bar leans toward +x
   const std::vector<Eigen::Isometry3d> p = poses(angle);
@@ -69,6 +70,7 @@ TEST_P(RendererProjection, BodiesAppearWhereTheirProjectionsFall) {
   options.width = 320;
   options.height = 240;
   options.samples = samples;
+  options.lighting = lighting;
   bv::Renderer renderer(scene, options);
   const bv::Camera camera = oblique_camera(scene, p, options.width, options.height);
   const bv::Image image = renderer.render(p, camera);
@@ -106,7 +108,9 @@ TEST_P(RendererProjection, BodiesAppearWhereTheirProjectionsFall) {
     EXPECT_TRUE(bt::is_color(image, x, y, options.background)) << x << "," << y;
 }
 
-INSTANTIATE_TEST_SUITE_P(WithAndWithoutAntiAliasing, RendererProjection, ::testing::Values(1, 4));
+INSTANTIATE_TEST_SUITE_P(AntiAliasingAndLighting, RendererProjection,
+                         ::testing::Combine(::testing::Values(1, 4),
+                                            ::testing::Values(bv::Lighting::PerVertex, bv::Lighting::PerPixel)));
 
 TEST(Renderer, EachBodyCoversItsProjectedSilhouette) {
   // Not blank, and the right amount of each colour: a box's silhouette is the convex
@@ -167,14 +171,17 @@ TEST(Renderer, CullingDoesNotChangeAClosedMeshesPicture) {
   // so culling them must not change a single pixel.
   const bv::Scene scene = two_body_scene();
   const auto p = poses(0.5);
-  bv::RenderOptions culled, unculled;
-  culled.width = unculled.width = 160;
-  culled.height = unculled.height = 120;
-  unculled.cull_back_faces = false;
-  const bv::Camera camera = oblique_camera(scene, p, 160, 120);
-  const bv::Image a = bv::Renderer(scene, culled).render(p, camera);
-  const bv::Image b = bv::Renderer(scene, unculled).render(p, camera);
-  EXPECT_EQ(a, b);
+  for (const bv::Lighting lighting : {bv::Lighting::PerVertex, bv::Lighting::PerPixel}) {
+    bv::RenderOptions culled, unculled;
+    culled.lighting = unculled.lighting = lighting;
+    culled.width = unculled.width = 160;
+    culled.height = unculled.height = 120;
+    unculled.cull_back_faces = false;
+    const bv::Camera camera = oblique_camera(scene, p, 160, 120);
+    const bv::Image a = bv::Renderer(scene, culled).render(p, camera);
+    const bv::Image b = bv::Renderer(scene, unculled).render(p, camera);
+    EXPECT_EQ(a, b) << "lighting " << int(lighting);
+  }
 }
 
 TEST(Renderer, FloorGridIsDrawnBelowTheScene) {

@@ -44,6 +44,7 @@ struct RenderCommandOptions {
   int samples = 4;
   bool no_aa = false;
   bool no_cull = false;
+  bool per_pixel = false;
   int png_level = 1;
   int encoder_threads = 1;
   int gl_threads = -1;  // -1: llvmpipe's default
@@ -76,6 +77,7 @@ RenderOptions render_options_from(const RenderCommandOptions& o) {
   parse_size(o.size, r.width, r.height);
   r.samples = o.no_aa ? 1 : o.samples;
   r.cull_back_faces = !o.no_cull;
+  r.lighting = o.per_pixel ? Lighting::PerPixel : Lighting::PerVertex;
   r.show_floor_grid = o.grid;
   if (!o.background.empty()) {
     const Eigen::Vector3d c = parse_vector3(o.background, "--background");
@@ -197,6 +199,7 @@ void add_render_command(CLI::App& app) {
           ->check(CLI::Range(1, 64));
   sub->add_flag("--no-aa", o->no_aa, "turn anti-aliasing off (same as --samples 1)")->excludes(samples);
   sub->add_flag("--no-cull", o->no_cull, "draw back faces too (for meshes with inconsistent winding)");
+  sub->add_flag("--per-pixel-lighting", o->per_pixel, "light per pixel (Phong) instead of per vertex: slower");
   sub->add_option("--png-level", o->png_level, "zlib level 0..9 (default 1: fast)")->check(CLI::Range(0, 9));
   CLI::Option* encoders = sub->add_option("--encoder-threads", o->encoder_threads,
                                           "PNG encoder threads for --frames (default 1)")

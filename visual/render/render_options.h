@@ -8,6 +8,9 @@
 
 namespace bondsim::visual {
 
+// Where lighting is computed (body_shaders.h): per vertex is the faster default.
+enum class Lighting { PerVertex, PerPixel };
+
 struct RenderOptions {
   int width = 640;
   int height = 480;
@@ -21,6 +24,7 @@ struct RenderOptions {
   // maybe-uninitialized warnings when copying an empty optional of it under ASan.)
   bool show_floor_grid = false;
   FloorGrid floor_grid;
+  Lighting lighting = Lighting::PerVertex;
   // See allocator_tuning.h.
   bool keep_freed_memory = true;
 };

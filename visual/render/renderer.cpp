@@ -88,7 +88,9 @@ Renderer::Renderer(const Scene& scene, RenderOptions options) {
                                 " samples, expected 1.." + std::to_string(max_samples) + " on " +
                                 s.context.renderer());
 
-  s.program = link_program(shaders::body_vertex, shaders::body_fragment);
+  s.program = s.options.lighting == Lighting::PerPixel
+                  ? link_program(shaders::phong_vertex, shaders::phong_fragment)
+                  : link_program(shaders::gouraud_vertex, shaders::gouraud_fragment);
   s.model_view_location = glGetUniformLocation(s.program.get(), "model_view");
   s.projection_location = glGetUniformLocation(s.program.get(), "projection");
   s.color_location = glGetUniformLocation(s.program.get(), "color");
