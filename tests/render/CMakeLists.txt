@@ -16,3 +16,21 @@ bondsim_render_test(test_frame_writer)
 bondsim_render_test(test_renderer_projection)
 bondsim_render_test(test_trajectory_csv)
 bondsim_render_test(test_frame_schedule)
+
+# Tests on the paper's scripts: they load scenes through the script front end.
+function(bondsim_render_script_test name)
+  bondsim_render_test(${name})
+  target_link_libraries(${name} PRIVATE bondsim_visual_scene)
+  target_compile_definitions(${name} PRIVATE BONDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    BONDSIM_SHARED_DIR="${BONDSIM_SHARED_DIR}")
+endfunction()
+bondsim_render_script_test(test_render_pendulum_v1)
+
+# Tests that run the program itself.
+function(bondsim_render_cli_test name)
+  bondsim_render_script_test(${name})
+  add_dependencies(${name} bondsim-visual)
+  target_compile_definitions(${name} PRIVATE BONDSIM_VISUAL_EXE="$<TARGET_FILE:bondsim-visual>")
+endfunction()
+bondsim_render_cli_test(test_render_determinism)
+bondsim_render_cli_test(test_render_cli)

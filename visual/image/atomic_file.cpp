@@ -13,8 +13,12 @@ namespace {
 
 std::atomic<unsigned long> temporary_counter{0};
 
-[[noreturn]] void fail(const std::string& what, const std::filesystem::path& path, int error) {
-  throw FileWriteError("cannot " + what + " " + path.string() + ": " + std::strerror(error));
+// "cannot write PATH: <step> TEMP failed: <reason>": the final name first, since that
+// is the one the user asked for.
+[[noreturn]] void fail(const std::filesystem::path& path, const std::string& step,
+                       const std::filesystem::path& temporary, int error) {
+  throw FileWriteError("cannot write " + path.string() + ": " + step + " " + temporary.string() +
+                       " failed: " + std::strerror(error));
 }
 
 }  // namespace
@@ -32,7 +36,7 @@ void write_file_atomically(const std::filesystem::path& path, std::span<const st
   if (path.filename().empty()) throw FileWriteError("cannot write " + path.string() + ": no file name");
   const std::filesystem::path temporary = temporary_name_for(path);
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) fail("create", temporary, errno);
+  if (fd < 0) fail(path, "creating the temporary file", temporary, errno);
 
   const std::uint8_t* p = data.data();
   std::size_t left = data.size();
@@ -43,7 +47,7 @@ void write_file_atomically(const std::filesystem::path& path, std::span<const st
       const int error = errno;
       ::close(fd);
       ::unlink(temporary.c_str());
-      fail("write", temporary, error);
+      fail(path, "writing the temporary file", temporary, error);
     }
     p += n;
     left -= static_cast<std::size_t>(n);
@@ -53,12 +57,12 @@ void write_file_atomically(const std::filesystem::path& path, std::span<const st
   if (::close(fd) != 0) {
     const int error = errno;
     ::unlink(temporary.c_str());
-    fail("close", temporary, error);
+    fail(path, "closing the temporary file", temporary, error);
   }
   if (::rename(temporary.c_str(), path.c_str()) != 0) {
     const int error = errno;
     ::unlink(temporary.c_str());
-    fail("rename the temporary file to", path, error);
+    fail(path, "renaming into place the temporary file", temporary, error);
   }
 }
 

@@ -61,6 +61,8 @@ void FrameWriter::work() {
       const std::vector<std::uint8_t> png = encode_png(job.image, options_.png);
       write_file_atomically(job.path, png);
       size = png.size();
+    } catch (const FileWriteError& e) {
+      error = e.what();  // names the path already
     } catch (const std::exception& e) {
       error = job.path.string() + ": " + e.what();
     }
