@@ -6,7 +6,6 @@
 
 #include <cstdlib>
 #include <numbers>
-#include <regex>
 #include <sstream>
 #include <sys/wait.h>
 
@@ -93,7 +92,7 @@ TEST(Cli, CheckPrintsTheModel) {
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out,
             "script " + script("impact_pendulum_v1.scn") + "\n"
-            "system Impact_Pendulum: 2 bodies, 1 joints, 0 parts, 1 probes, 288 triangles\n"
+            "system Impact_Pendulum: 2 bodies, 1 joint, 0 parts, 1 probe, 288 triangles\n"
             "  model frame in the viewer frame: origin (0, 0, 0) mm, axes x (0, -1, 0) y (1, 0, 0) z (0, 0, 1)\n"
             "joints\n"
             "  1 revolute about z, frame at (0, 0, 0) mm in body 0, initial 0 deg, limit none\n"
@@ -109,14 +108,30 @@ TEST(Cli, CheckPrintsTheModel) {
 TEST(Cli, CheckListsThePartsWithTriangleCounts) {
   const Outcome r = run({"check", script("abb_irb1600_12.scn")});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("system ABB_IRB1600_12: 7 bodies, 6 joints, 7 parts, 1 probes"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("system ABB_IRB1600_12: 7 bodies, 6 joints, 7 parts, 1 probe, "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("  2 revolute about y, frame at (150, 0, 486.5) mm in body 1, initial 0 deg, limit +-136 deg\n"),
             std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("  5 ABB_IRB1600_12#5: 1 meshes, "), std::string::npos);
+  EXPECT_NE(r.out.find("  5 ABB_IRB1600_12#5: 1 mesh, "), std::string::npos);
   EXPECT_NE(r.out.find(" triangles, color 1 1 1\n"), std::string::npos);  // 1.1 clamped
-  const std::regex part(R"(  IRB1600_X-120_m2004_rev0_01-\d_Body\d: [1-9]\d* triangles, scale 1, \S+\.stl\n)");
-  const auto n = std::distance(std::sregex_iterator(r.out.begin(), r.out.end(), part), std::sregex_iterator());
-  EXPECT_EQ(n, 7) << r.out;
+  // "  IRB1600_X-120_m2004_rev0_01-1_Body0: 1234 triangles, scale 1, /.../....stl"
+  int parts = 0;
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line);) {
+    const std::string head = "  IRB1600_X-120_m2004_rev0_01-";
+    if (line.rfind(head, 0) != 0) continue;
+    const std::size_t colon = line.find(": ");
+    ASSERT_NE(colon, std::string::npos) << line;
+    std::istringstream rest(line.substr(colon + 2));
+    long triangles = 0;
+    std::string word, scale_word, scale, path;
+    rest >> triangles >> word >> scale_word >> scale >> path;
+    EXPECT_GT(triangles, 0) << line;
+    EXPECT_EQ(word + " " + scale_word + " " + scale, "triangles, scale 1,") << line;
+    EXPECT_EQ(path.substr(path.size() - 4), ".stl") << line;
+    EXPECT_TRUE(fs::exists(path)) << line;
+    ++parts;
+  }
+  EXPECT_EQ(parts, 7) << r.out;
 }
 
 TEST(Cli, ScriptErrorsGiveFileLineColumnAndExit1) {
@@ -151,7 +166,7 @@ TEST(Cli, PartsOptionFindsParts) {
   d.write("lib/Tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   const Outcome r = run({"check", s.string(), "--parts", (d.path() / "lib").string()});
   EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("  Tri: 1 triangles, scale 1, " + (d.path() / "lib/Tri.obj").string() + "\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  Tri: 1 triangle, scale 1, " + (d.path() / "lib/Tri.obj").string() + "\n"), std::string::npos) << r.out;
   // The same through BONDSIM_PARTS.
   const Outcome e = run({"check", s.string()}, "BONDSIM_PARTS=" + quoted((d.path() / "lib").string()));
   EXPECT_EQ(e.code, 0) << e.err;

@@ -33,6 +33,11 @@ std::string placement(const Eigen::Isometry3d& T) {
   return s;
 }
 
+// "1 joint", "2 joints".
+std::string count(std::size_t n, const std::string& one, const std::string& many = "") {
+  return std::to_string(n) + " " + (n == 1 ? one : many.empty() ? one + "s" : many);
+}
+
 const char* axis_name(const Eigen::Vector3d& a) {
   if (a == Eigen::Vector3d::UnitX()) return "x";
   if (a == Eigen::Vector3d::UnitY()) return "y";
@@ -49,9 +54,9 @@ void print(const Scene& scene, std::ostream& out) {
   for (const auto& b : scene.bodies)
     for (const auto& m : b.meshes) triangles += m.triangle_count();
   out << "script " << scene.source_file << '\n';
-  out << "system " << scene.system_name << ": " << scene.bodies.size() << " bodies, "
-      << scene.joints.size() << " joints, " << scene.parts.size() << " parts, "
-      << scene.probes.size() << " probes, " << triangles << " triangles\n";
+  out << "system " << scene.system_name << ": " << count(scene.bodies.size(), "body", "bodies")
+      << ", " << count(scene.joints.size(), "joint") << ", " << count(scene.parts.size(), "part")
+      << ", " << count(scene.probes.size(), "probe") << ", " << count(triangles, "triangle") << '\n';
   out << "  model frame in the viewer frame: origin " << placement(scene.system) << '\n';
   out << "joints\n";
   for (const auto& j : scene.joints) {
@@ -64,8 +69,8 @@ void print(const Scene& scene, std::ostream& out) {
   for (const auto& b : scene.bodies) {
     std::size_t t = 0;
     for (const auto& m : b.meshes) t += m.triangle_count();
-    out << "  " << b.index << ' ' << b.name << ": " << b.meshes.size() << " meshes, " << t
-        << " triangles, ";
+    out << "  " << b.index << ' ' << b.name << ": " << count(b.meshes.size(), "mesh", "meshes")
+        << ", " << count(t, "triangle") << ", ";
     if (b.rendered)
       out << "color " << short_number(b.color.x()) << ' ' << short_number(b.color.y()) << ' '
           << short_number(b.color.z()) << '\n';
@@ -74,7 +79,7 @@ void print(const Scene& scene, std::ostream& out) {
   }
   out << "parts\n";
   for (const auto& p : scene.parts)
-    out << "  " << p.name << ": " << p.triangles << " triangles, scale " << short_number(p.scale)
+    out << "  " << p.name << ": " << count(p.triangles, "triangle") << ", scale " << short_number(p.scale)
         << ", " << p.path << '\n';
   out << "probes\n";
   for (const auto& p : scene.probes)
