@@ -1,2 +1,3 @@
 # bench/: benchmarks with reproducible commands (see README "Benchmarks").
 add_subdirectory(render)
+add_subdirectory(ipc)

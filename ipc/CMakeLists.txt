@@ -12,6 +12,7 @@ add_library(bondsim_ipc
   protocol/decode.cpp
   protocol/handshake.cpp
   transport/reactor.cpp
+  transport/readiness.cpp
   transport/connection.cpp
   fifo/fifo_dir.cpp
   fifo/signals.cpp

@@ -1,11 +1,12 @@
 #pragma once
 // Internal: a ByteStream over a pair of FIFO ends (one read end, one write end) held as
-// Boost.Asio posix::stream_descriptors.  Two FIFO facts shape it:
+// Boost.Asio posix::stream_descriptors in non-blocking mode; waits use readiness.h.
+// Two FIFO facts shape it:
 // - read() on a FIFO whose writer has never opened it returns 0, indistinguishable from
-//   end of stream, so the first read waits for readiness (epoll stays quiet until the
-//   writer has come) instead of reading speculatively;
-// - the write end reports an error event as soon as the reader is gone, so a persistent
-//   wait on it notices a peer that died before it ever wrote to us.
+//   end of stream, while poll() stays quiet until a writer has written or come and gone;
+//   so nothing is read before poll() has said so (or data has been seen);
+// - the write end reports POLLERR as soon as the reader is gone, so polling it too
+//   notices a peer that died before it ever wrote to us.
 
 #include <boost/asio/posix/stream_descriptor.hpp>
 #include <memory>
@@ -30,15 +31,12 @@ class FifoStream final : public ByteStream {
 
  private:
   Result read_now(std::span<std::uint8_t> into);
-  Result wait_for_first_data(Deadline deadline);
 
   std::shared_ptr<Reactor> reactor_;
   boost::asio::posix::stream_descriptor in_;
   boost::asio::posix::stream_descriptor out_;
   int lock_fd_;
   bool seen_data_ = false;
-  bool watch_done_ = false;   // the write-end watch's handler has run
-  bool peer_closed_ = false;  // ... because the reader of our write end is gone
 };
 
 }  // namespace bondsim::ipc

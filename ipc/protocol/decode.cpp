@@ -148,16 +148,16 @@ std::optional<Message> FrameDecoder::next() {
   const auto type = static_cast<MessageType>(le16(h + kTypeAt));
   const std::uint64_t seq = le64(h + kSeqAt);
   const double t = std::bit_cast<double>(le64(h + kTimeAt));
-  const std::string frame(type_name(type));
+  const std::string_view frame = type_name(type);
   // Fields a type does not use must be zero, so every frame has one meaning and one
   // encoding, and garbage that happens to pass the header checks is still caught.
   const bool timed = type == MessageType::State || type == MessageType::Probe;
   const bool sequenced = timed || type == MessageType::Bye || type == MessageType::Error;
   if (!sequenced && seq != 0) {
-    throw_malformed(consumed_ + kSeqAt, frame + " with sequence number " + std::to_string(seq), "0");
+    throw_malformed(consumed_ + kSeqAt, std::string(frame) + " with sequence number " + std::to_string(seq), "0");
   }
   if (!timed && le64(h + kTimeAt) != 0) {
-    throw_malformed(consumed_ + kTimeAt, frame + " with a time field of " + std::to_string(t),
+    throw_malformed(consumed_ + kTimeAt, std::string(frame) + " with a time field of " + std::to_string(t),
                     "0 (only STATE and PROBE carry a time)");
   }
   WireReader r({h + kHeaderSize, length}, consumed_ + kHeaderSize, frame);

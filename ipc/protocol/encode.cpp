@@ -77,6 +77,7 @@ void encode(const Message& message, std::vector<std::uint8_t>& out) {
   }
   const std::size_t start = out.size();
   WireWriter w(out);
+  w.reserve(kHeaderSize + 64);  // a PROBE of two probes, a short ERROR: no reallocation
   w.bytes(kMagic);
   w.u16(kProtocolVersion);
   w.u16(static_cast<std::uint16_t>(type_of(message)));
@@ -98,6 +99,27 @@ void encode(const Message& message, std::vector<std::uint8_t>& out) {
                                         std::to_string(kMaxPayload));
   }
   w.patch_u32(length_at, static_cast<std::uint32_t>(payload));
+}
+
+void encode_state(std::uint64_t seq, double t, std::span<const double> values, std::vector<std::uint8_t>& out) {
+  if (!std::isfinite(t)) {
+    throw Error(Error::Kind::Usage, "STATE time is not finite, expected a finite simulation time");
+  }
+  const std::size_t payload = 4 + 8 * values.size();
+  if (payload > kMaxPayload) {
+    throw Error(Error::Kind::Usage, "STATE payload of " + std::to_string(payload) + " bytes, expected at most " +
+                                        std::to_string(kMaxPayload));
+  }
+  WireWriter w(out);
+  w.reserve(kHeaderSize + payload);
+  w.bytes(kMagic);
+  w.u16(kProtocolVersion);
+  w.u16(static_cast<std::uint16_t>(MessageType::State));
+  w.u32(static_cast<std::uint32_t>(payload));
+  w.u64(seq);
+  w.f64(t);
+  w.u32(static_cast<std::uint32_t>(values.size()));
+  for (double v : values) w.f64(v);
 }
 
 std::vector<std::uint8_t> encode(const Message& message) {

@@ -2,6 +2,7 @@
 // Message -> bytes of one frame (docs/protocol.md).  Pure: no I/O, no global state.
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "ipc/protocol/messages.h"
@@ -14,5 +15,9 @@ namespace bondsim::ipc {
 void encode(const Message& message, std::vector<std::uint8_t>& out);
 
 std::vector<std::uint8_t> encode(const Message& message);
+
+// The same bytes as encode(State{seq, t, values}), without building the State: the
+// client's hot path sends the caller's values as they are.
+void encode_state(std::uint64_t seq, double t, std::span<const double> values, std::vector<std::uint8_t>& out);
 
 }  // namespace bondsim::ipc

@@ -2,32 +2,13 @@
 
 #include <bit>
 #include <cstdio>
+#include <cstring>
 
 #include "ipc/protocol/error.h"
 #include "ipc/protocol/messages.h"
 
 namespace bondsim::ipc {
 
-namespace {
-template <class T>
-void put_le(std::vector<std::uint8_t>& out, T v) {
-  for (std::size_t i = 0; i < sizeof(T); ++i) {
-    out.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
-  }
-}
-
-template <class T>
-T get_le(std::span<const std::uint8_t> b) {
-  T v = 0;
-  for (std::size_t i = 0; i < sizeof(T); ++i) v = static_cast<T>(v | (static_cast<T>(b[i]) << (8 * i)));
-  return v;
-}
-}  // namespace
-
-void WireWriter::u16(std::uint16_t v) { put_le(out_, v); }
-void WireWriter::u32(std::uint32_t v) { put_le(out_, v); }
-void WireWriter::u64(std::uint64_t v) { put_le(out_, v); }
-void WireWriter::f64(double v) { put_le(out_, std::bit_cast<std::uint64_t>(v)); }
 
 void WireWriter::str(std::string_view s, std::string_view field) {
   if (s.size() > kMaxStringBytes) {
@@ -48,33 +29,21 @@ void WireWriter::patch_u32(std::size_t at, std::uint32_t v) {
   for (std::size_t i = 0; i < 4; ++i) out_[at + i] = static_cast<std::uint8_t>(v >> (8 * i));
 }
 
-std::span<const std::uint8_t> WireReader::take(std::size_t n, std::string_view field) {
-  if (remaining() < n) {
-    throw_malformed(offset(),
-                    std::string(frame_) + " payload with only " + std::to_string(remaining()) +
-                        " bytes left for its " + std::string(field),
-                    std::to_string(n) + " bytes (the length field disagrees with the content)");
-  }
-  auto s = data_.subspan(pos_, n);
-  pos_ += n;
-  return s;
-}
-
-std::uint16_t WireReader::u16(std::string_view field) { return get_le<std::uint16_t>(take(2, field)); }
-std::uint32_t WireReader::u32(std::string_view field) { return get_le<std::uint32_t>(take(4, field)); }
-std::uint64_t WireReader::u64(std::string_view field) { return get_le<std::uint64_t>(take(8, field)); }
-double WireReader::f64(std::string_view field) {
-  return std::bit_cast<double>(get_le<std::uint64_t>(take(8, field)));
+void WireReader::short_payload(std::size_t n, std::string_view field) const {
+  throw_malformed(offset(),
+                  std::string(frame_) + " payload with only " + std::to_string(remaining()) + " bytes left for its " +
+                      std::string(field),
+                  std::to_string(n) + " bytes (the length field disagrees with the content)");
 }
 
 std::string WireReader::str(std::string_view field) {
   const std::uint64_t at = offset();
   const std::uint16_t n = u16(field);
-  auto b = take(n, field);
-  std::string s(b.begin(), b.end());
+  const std::uint8_t* b = take(n, field);
+  std::string s(b, b + n);
   if (!is_utf8(s)) {
     throw_malformed(at, std::string(frame_) + " " + std::string(field) + " that is not UTF-8 (" +
-                            show_bytes(b.first(std::min<std::size_t>(b.size(), 16))) + ")",
+                            show_bytes({b, std::min<std::size_t>(n, 16)}) + ")",
                     "UTF-8 text");
   }
   return s;

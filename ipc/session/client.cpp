@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "ipc/fifo/fifo_connect.h"
+#include "ipc/protocol/encode.h"
 #include "ipc/protocol/error.h"
 #include "ipc/protocol/handshake.h"
 #include "ipc/tcp/tcp_connect.h"
@@ -42,6 +43,7 @@ struct Client::Impl {
   std::uint64_t last_seq = 0;
   bool closed = false;             // bye() done
   std::unique_ptr<Error> failure;  // the error that ended the session
+  std::vector<std::uint8_t> frame; // reused for every STATE
 
   // Remembers the error, so later calls repeat it, and throws it.
   [[noreturn]] void fail(Error::Kind kind, const std::string& text) {
@@ -92,12 +94,15 @@ struct Client::Impl {
     protocol_violation("an unexpected " + std::string(type_name(type_of(m))) + " during the session", "PROBE");
   }
 
-  // Waits for one message and takes it; `what` says what we wait for, for messages.
-  void receive_one(const std::string& what) {
+  // Waits for one message and takes it, while awaiting the PROBE of STATE `seq` at `t`
+  // (the text of an error names it; it is only formatted then: formatting a double
+  // costs more than a whole exchange on one core).
+  void receive_one(std::uint64_t seq, double t) {
     Message m;
     try {
       m = conn->receive(deadline_after(options.reply_timeout));
     } catch (const Error& e) {
+      const std::string what = "the PROBE of STATE " + at_text(seq, t);
       if (e.kind() == Error::Kind::Timeout) {
         fail(Error::Kind::Timeout, "no answer from " + conn->peer() + " within " +
                                        seconds_text(options.reply_timeout) + " while waiting for " + what +
@@ -123,11 +128,12 @@ struct Client::Impl {
     }
     if (!std::isfinite(t)) throw Error(Error::Kind::Usage, "STATE time is not finite");
     while (pending.size() >= std::max<std::size_t>(options.window, 1)) {
-      receive_one("the PROBE of " + at_text(pending.front().seq, pending.front().t));
+      receive_one(pending.front().seq, pending.front().t);
     }
     try {
-      conn->send(State{seq, t, std::vector<double>(values.begin(), values.end())},
-                 deadline_after(options.reply_timeout));
+      frame.clear();
+      encode_state(seq, t, values, frame);
+      conn->send_bytes(frame, deadline_after(options.reply_timeout));
     } catch (const Error& e) {
       if (e.kind() == Error::Kind::PeerLost) explain_loss();
       fail(e.kind(), "cannot send STATE " + at_text(seq, t) + ": " + e.what());
@@ -232,7 +238,7 @@ ProbeReply Client::exchange(std::uint64_t seq, double t, std::span<const double>
       c.ready.erase(c.ready.begin() + static_cast<std::ptrdiff_t>(i));
       return r;
     }
-    c.receive_one("the PROBE of STATE " + at_text(seq, t));
+    c.receive_one(seq, t);
   }
 }
 
@@ -256,7 +262,7 @@ std::vector<ProbeReply> Client::poll_replies() {
 std::vector<ProbeReply> Client::wait_replies() {
   Impl& c = *impl_;
   c.check_usable();
-  while (!c.pending.empty()) c.receive_one("the PROBE of " + at_text(c.pending.front().seq, c.pending.front().t));
+  while (!c.pending.empty()) c.receive_one(c.pending.front().seq, c.pending.front().t);
   return std::exchange(c.ready, {});
 }
 

@@ -33,7 +33,7 @@ std::string_view end_name(SessionEnd end) {
 
 struct Server::Impl {
   ServerOptions options;
-  std::shared_ptr<Reactor> reactor = std::make_shared<Reactor>();
+  std::shared_ptr<Reactor> reactor = std::make_shared<Reactor>(Reactor::Stoppable::Yes);
   std::unique_ptr<FifoListener> fifo;
   std::unique_ptr<TcpListener> tcp;
   Handler handler;

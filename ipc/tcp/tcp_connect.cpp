@@ -2,6 +2,7 @@
 
 #include <boost/asio/ip/tcp.hpp>
 #include <thread>
+#include <vector>
 
 #include "ipc/protocol/error.h"
 #include "ipc/tcp/address.h"
@@ -19,10 +20,16 @@ std::unique_ptr<Connection> tcp_connect(const std::string& host_port, Deadline d
   const HostPort hp = parse_host_port(host_port, "", /*allow_port_zero=*/false);
   const auto start = Clock::now();
   std::string last_error = "no attempt made";
-  tcp::resolver resolver(reactor->io());
-  while (true) {
+  // Resolve once: a numeric address needs no resolver, and a name does not move while
+  // we retry the connection.
+  std::vector<tcp::endpoint> endpoints;
+  boost::system::error_code ec;
+  const asio::ip::address literal = asio::ip::make_address(hp.host, ec);
+  if (!ec) {
+    endpoints.emplace_back(literal, hp.port);
+  } else {
+    tcp::resolver resolver(reactor->io());
     bool resolved = false;
-    boost::system::error_code ec;
     tcp::resolver::results_type results;
     resolver.async_resolve(hp.host, std::to_string(hp.port), tcp::resolver::numeric_service,
                            [&](const boost::system::error_code& e, tcp::resolver::results_type r) {
@@ -33,42 +40,43 @@ std::unique_ptr<Connection> tcp_connect(const std::string& host_port, Deadline d
     if (reactor->run_until([&] { return resolved; }, deadline) != Reactor::Wait::Done) {
       resolver.cancel();
       reactor->drain([&] { return resolved; });
-      last_error = "name resolution did not finish";
-      break;
+      throw Error(Error::Kind::ConnectFailed, "cannot connect to " + hp.text() + ": resolving '" + hp.host +
+                                                  "' did not finish within the connect timeout");
     }
     if (ec) {
-      last_error = "cannot resolve '" + hp.host + "': " + ec.message();
-      if (ec != asio::error::host_not_found_try_again) break;  // a name that does not exist stays so
-    } else {
-      // One endpoint after the other (e.g. ::1 then 127.0.0.1 for "localhost"), each
-      // socket made close-on-exec before it connects.
-      for (const auto& entry : results) {
-        tcp::socket socket(reactor->io());
-        if (socket.open(entry.endpoint().protocol(), ec)) {
-          last_error = ec.message();
-          continue;
-        }
-        set_close_on_exec(socket.native_handle());
-        bool connected = false;
-        socket.async_connect(entry.endpoint(), [&](const boost::system::error_code& e) {
-          connected = true;
-          ec = e;
-        });
-        if (reactor->run_until([&] { return connected; }, deadline) != Reactor::Wait::Done) {
-          boost::system::error_code ignored;
-          socket.close(ignored);
-          reactor->drain([&] { return connected; });
-          throw Error(Error::Kind::ConnectFailed,
-                      "cannot connect to " + hp.text() + ": the connection attempt did not finish within the "
-                      "connect timeout; expected a visualizer listening there");
-        }
-        if (!ec) {
-          set_no_delay(socket);
-          return std::make_unique<Connection>(std::make_unique<TcpStream>(std::move(reactor), std::move(socket)),
-                                              "the server at " + hp.text());
-        }
+      throw Error(Error::Kind::ConnectFailed, "cannot connect to " + hp.text() + ": cannot resolve '" + hp.host +
+                                                  "': " + ec.message() + ", expected a host name or address");
+    }
+    for (const auto& r : results) endpoints.push_back(r.endpoint());
+  }
+  while (true) {
+    // One endpoint after the other (e.g. ::1 then 127.0.0.1 for "localhost"), each
+    // socket made close-on-exec before it connects.
+    for (const auto& endpoint : endpoints) {
+      tcp::socket socket(reactor->io());
+      if (socket.open(endpoint.protocol(), ec)) {
         last_error = ec.message();
+        continue;
       }
+      set_close_on_exec(socket.native_handle());
+      bool connected = false;
+      socket.async_connect(endpoint, [&](const boost::system::error_code& e) {
+        connected = true;
+        ec = e;
+      });
+      if (reactor->run_until([&] { return connected; }, deadline) != Reactor::Wait::Done) {
+        boost::system::error_code ignored;
+        socket.close(ignored);
+        reactor->drain([&] { return connected; });
+        last_error = "no answer to the connection attempt";
+        break;
+      }
+      if (!ec) {
+        set_no_delay(socket);
+        return std::make_unique<Connection>(std::make_unique<TcpStream>(std::move(reactor), std::move(socket)),
+                                            "the server at " + hp.text());
+      }
+      last_error = ec.message();
     }
     if (Clock::now() + std::chrono::milliseconds(20) >= deadline) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));

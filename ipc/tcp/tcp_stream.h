@@ -1,6 +1,6 @@
 #pragma once
-// Internal: a ByteStream over a connected Boost.Asio TCP socket (TCP_NODELAY is set by
-// whoever connected or accepted it).
+// Internal: a ByteStream over a connected Boost.Asio TCP socket in non-blocking mode;
+// waits use readiness.h.  TCP_NODELAY is set by whoever connected or accepted it.
 
 #include <boost/asio/ip/tcp.hpp>
 #include <memory>

@@ -1,11 +1,16 @@
 #pragma once
 // Internal (only .cpp files include it): the Boost.Asio event loop one side of a
 // connection runs in its own thread, with deadlines and a thread-safe stop request.
-// All waits are `start async op; run the loop until it completes, the deadline passes
-// or a stop is requested; on timeout cancel and drain`, so no handler ever outlives
-// the call that started it.
+// It serves the infrequent waits (accept, connect, resolve, the first client): `start
+// async op; run the loop until it completes, the deadline passes or a stop is
+// requested; on timeout cancel and drain`, so no handler outlives the call that started
+// it.  Reads and writes of an established connection use readiness.h instead.
+
+#include <sys/eventfd.h>
+#include <unistd.h>
 
 #include <atomic>
+#include <cstdint>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/post.hpp>
 
@@ -18,11 +23,29 @@ class Reactor {
  public:
   enum class Wait { Done, TimedOut, Stopped };
 
-  boost::asio::io_context& io() { return io_; }
+  // Only a stoppable reactor (a server's) has a stop eventfd: every wait of a client
+  // then polls one descriptor fewer.
+  enum class Stoppable { No, Yes };
+  explicit Reactor(Stoppable s = Stoppable::No)
+      : stop_fd_(s == Stoppable::Yes ? ::eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK) : -1) {}
+  ~Reactor() {
+    if (stop_fd_ >= 0) ::close(stop_fd_);
+  }
+  Reactor(const Reactor&) = delete;
+  Reactor& operator=(const Reactor&) = delete;
 
-  // Thread-safe: a waiting run_until() returns Stopped, and so does every later one.
+  boost::asio::io_context& io() { return io_; }
+  // Readable once a stop is requested: for wait_ready() (readiness.h); -1 if not stoppable.
+  int stop_fd() const { return stop_fd_; }
+
+  // Thread-safe: a waiting run_until() or wait_ready() returns Stopped, and so does
+  // every later one.
   void request_stop() {
     stop_.store(true);
+    const std::uint64_t one = 1;
+    if (stop_fd_ >= 0 && ::write(stop_fd_, &one, sizeof one) < 0) {
+      // Only fails if the counter is saturated, i.e. it is readable already.
+    }
     boost::asio::post(io_, [] {});  // wakes the loop; queued handlers survive restart()
   }
   bool stop_requested() const { return stop_.load(); }
@@ -55,6 +78,7 @@ class Reactor {
  private:
   boost::asio::io_context io_{1};  // one thread runs it
   std::atomic<bool> stop_{false};
+  int stop_fd_;
 };
 
 // Status of a finished asio operation, for ByteStream::Result.

@@ -4,6 +4,7 @@ add_executable(ipc_protocol_tests
   protocol_roundtrip_test.cpp
   protocol_malformed_test.cpp
   protocol_fuzz_test.cpp
+  protocol_golden_test.cpp
   handshake_test.cpp
   address_test.cpp
 )

@@ -92,3 +92,19 @@ TEST(ProtocolEncode, RefusesWhatTheFormatCannotCarry) {
 
 }  // namespace
 }  // namespace bondsim::ipc
+
+namespace bondsim::ipc {
+namespace {
+
+TEST(ProtocolRoundTrip, HotPathStateEncodingIsTheSameBytes) {
+  const std::vector<double> q{0.25, -3.5, 1e-9, 7.0, 0.0, -0.0};
+  std::vector<std::uint8_t> fast{0x11};  // appends, like encode()
+  encode_state(42, 0.042, q, fast);
+  std::vector<std::uint8_t> slow{0x11};
+  encode(State{42, 0.042, q}, slow);
+  EXPECT_EQ(fast, slow);
+  EXPECT_THROW(encode_state(1, std::numeric_limits<double>::infinity(), q, fast), Error);
+}
+
+}  // namespace
+}  // namespace bondsim::ipc
