@@ -54,6 +54,16 @@ TEST(Lexer, CommentsRunToTheEndOfTheLine) {
   EXPECT_EQ(t[6].kind, TokenKind::End);
 }
 
+TEST(Lexer, WindowsLineEndingsAreWhiteSpace) {
+  const auto t = lex("Project P\r\n  Joint 1 revolute Z\r\n;\r\n");
+  ASSERT_EQ(t.size(), 8u);
+  EXPECT_EQ(t[2].text, "Joint");
+  EXPECT_EQ(t[2].loc.line, 2);
+  EXPECT_EQ(t[2].loc.column, 3);
+  EXPECT_EQ(t[5].text, "Z");  // not "Z\r"
+  EXPECT_EQ(t[6].loc.line, 3);
+}
+
 TEST(Lexer, NamesWithDashesDotsAndBodyIndexAreOneWord) {
   const auto t = lex("IRB1600_X-120_m2004_rev0_01-1_Body0 Impact_Pendulum#1(shift y 1000)");
   EXPECT_EQ(t[0].text, "IRB1600_X-120_m2004_rev0_01-1_Body0");

@@ -41,7 +41,7 @@ TEST(ParserErrors, BadNumbers) {
   EXPECT_EQ(error_of("Project P;\ncube A 1 -2 3;"),
             "t.scn:2:10: error: '-2', expected a positive number (the size along y, mm)");
   EXPECT_EQ(error_of("Project P;\ncylinder C diameter 2 length 3 resolution 7.5;"),
-            "t.scn:2:43: error: '7.5', expected a whole number from 3 to 100000 (resolution: "
+            "t.scn:2:43: error: '7.5', expected a whole number from 3 to 1000 (resolution: "
             "facets around the axis)");
   EXPECT_EQ(error_of("Project P;\nSet P#x add A;"),
             "t.scn:2:5: error: bad body index 'x' in 'P#x', expected a whole number after '#'");
@@ -146,7 +146,7 @@ TEST(ParserErrors, ShapeOptions) {
             "t.scn:2:21: error: 'length' given twice, expected each of 'diameter', 'length', "
             "'resolution' at most once");
   EXPECT_EQ(error_of("Project P;\nsphere S diameter 2 resolution 2;"),
-            "t.scn:2:32: error: '2', expected a whole number from 3 to 100000 (resolution: facets "
+            "t.scn:2:32: error: '2', expected a whole number from 3 to 1000 (resolution: facets "
             "around the axis)");
   EXPECT_EQ(error_of("Project P;\nprism Q length 1 polygon (0 0 1 0 1);"),
             "t.scn:2:35: error: an x without its y, expected the polygon as pairs x y");

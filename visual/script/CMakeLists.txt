@@ -4,7 +4,9 @@ add_library(bondsim_visual_script
   diagnostic.cpp
   keywords.cpp
   lexer.cpp
+  token_cursor.cpp
   parser.cpp
+  parse_shapes.cpp
   transform.cpp
   build_scene.cpp
   load_script.cpp
