@@ -2,6 +2,7 @@
 add_library(bondsim_graph
   builtins.cpp
   connect.cpp
+  domains.cpp
   element_args.cpp
   equations.cpp
   evaluate.cpp

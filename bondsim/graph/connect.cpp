@@ -58,6 +58,45 @@ void Elaborator::unify(int a, int b, const SourceLoc& loc, const std::string& wh
   uf_[ia] = rb;
 }
 
+int Elaborator::new_domain_class() {
+  duf_.push_back(static_cast<int>(duf_.size()));
+  domain_.push_back(nullptr);
+  domain_why_.emplace_back();
+  return static_cast<int>(duf_.size()) - 1;
+}
+
+int Elaborator::domain_root(int c) {
+  auto i = static_cast<std::size_t>(c);
+  while (duf_[i] != static_cast<int>(i)) i = static_cast<std::size_t>(duf_[i] = duf_[static_cast<std::size_t>(duf_[i])]);
+  return static_cast<int>(i);
+}
+
+void Elaborator::set_domain(int c, const Domain* d, const SourceLoc& loc, const std::string& why) {
+  const auto r = static_cast<std::size_t>(domain_root(c));
+  if (!domain_[r]) {
+    domain_[r] = d;
+    domain_why_[r] = why + " at " + loc_text(loc);
+  } else if (domain_[r] != d) {
+    throw ModelError(loc, std::string("found domain ") + d->name + " (" + why + "), expected domain " +
+                              domain_[r]->name + " of the bonds it joins",
+                     {domain_why_[r]});
+  }
+}
+
+void Elaborator::unify_domains(int a, int b, const SourceLoc& loc, const std::string& where) {
+  const auto ra = static_cast<std::size_t>(domain_root(a)), rb = static_cast<std::size_t>(domain_root(b));
+  if (ra == rb) return;
+  if (domain_[ra] && domain_[rb] && domain_[ra] != domain_[rb])
+    throw ModelError(loc, std::string("found a bond joining domains ") + domain_[ra]->name + " and " +
+                              domain_[rb]->name + " (" + where + "), expected one domain (a TF or GY joins two)",
+                     {domain_why_[ra], domain_why_[rb]});
+  if (!domain_[rb]) {
+    domain_[rb] = domain_[ra];
+    domain_why_[rb] = domain_why_[ra];
+  }
+  duf_[ra] = static_cast<int>(rb);
+}
+
 void Elaborator::default_dims() {
   for (std::size_t i = 0; i < uf_.size(); ++i) {
     const auto r = static_cast<std::size_t>(find(static_cast<int>(i)));
@@ -162,24 +201,28 @@ void Elaborator::attach(int edge, const Attach& a0, bool is_tail) {
                                 (n.kind == Kind::Pass ? "" : " of an element (junctions take many)"),
                      {"first bond at " + loc_text(o.loc)});
   };
-  int cls = -1;
+  int cls = -1, dcls = -1;
   if (n.kind == Kind::Pass) {
     int& slot = a.inner ? n.inner_edge : n.outer_edge;
     if (slot >= 0) already(slot);
     slot = edge;
     cls = n.slot_class[0];
+    dcls = n.slot_domain[0];
   } else if (is_junction(n.kind)) {
     a.slot = static_cast<int>(n.slot_edge.size());
     n.slot_edge.push_back(edge);
     cls = n.slot_class[0];
+    dcls = n.slot_domain[0];
   } else {
     int& slot = n.slot_edge[static_cast<std::size_t>(a.slot)];
     if (slot >= 0) already(slot);
     slot = edge;
     cls = n.slot_class[static_cast<std::size_t>(a.slot)];
+    dcls = n.slot_domain[static_cast<std::size_t>(a.slot)];
   }
   (is_tail ? e.tail : e.head) = a;
   unify(e.dim_class, cls, a.loc, "at '" + a.text + "'");
+  unify_domains(e.domain_class, dcls, a.loc, "at '" + a.text + "'");
 }
 
 void Elaborator::connect(Instance& inst, const Stmt& s) {
@@ -191,6 +234,7 @@ void Elaborator::connect(Instance& inst, const Stmt& s) {
     Edge e;
     e.loc = s.arrow_locs[k];
     e.dim_class = new_class();
+    e.domain_class = new_domain_class();
     const int id = static_cast<int>(edges_.size());
     edges_.push_back(e);
     attach(id, tail, true);
@@ -257,6 +301,7 @@ void Elaborator::merge_bonds() {
     Edge* cur = &edges_[static_cast<std::size_t>(e0)];
     b.loc = cur->loc;
     b.dim_class = cur->dim_class;
+    b.domain_class = cur->domain_class;
     int s = 1;  // current segment's flow = s * merged flow; merged reference = first segment
     bool from_tail = e0_from_tail;
     const Attach& A = from_tail ? cur->tail : cur->head;

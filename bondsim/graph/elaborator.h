@@ -20,6 +20,7 @@
 
 #include "bondsim/dae/system.h"
 #include "bondsim/graph/bond_graph.h"
+#include "bondsim/graph/domains.h"
 #include "bondsim/graph/load_model.h"
 #include "bondsim/graph/time_derivative.h"
 #include "bondsim/graph/value.h"
@@ -61,6 +62,7 @@ struct Edge {
   Attach tail, head;    // power flows tail -> head
   SourceLoc loc;
   int dim_class = -1;
+  int domain_class = -1;
   int bond = -1;        // merged bond
   int sign = 1;         // this segment's flow = sign * merged bond's flow
 };
@@ -80,6 +82,7 @@ struct RawNode {
   Instance* owner = nullptr;         // the instance whose body declares it
   std::vector<int> slot_edge;        // edge per slot (-1: unconnected)
   std::vector<int> slot_class;       // dimension class per slot
+  std::vector<int> slot_domain;      // domain class per slot (junctions, ports: one)
   std::vector<int> slot_bond;        // merged bond per slot
   std::vector<int> slot_sigma;       // +1: positive bond power enters the node here
   std::map<std::string, ElemArg> args;
@@ -97,6 +100,7 @@ struct NetBond {
   int a_node = -1, a_slot = -1, a_sigma = 1;  // a: where the walk started
   int b_node = -1, b_slot = -1, b_sigma = 1;
   int dim_class = -1;
+  int domain_class = -1;
   SourceLoc loc;
   std::string name;
   std::vector<std::uint32_t> e, f;
@@ -183,6 +187,12 @@ class Elaborator {
   void unify(int a, int b, const SourceLoc& loc, const std::string& where);
   int dim_of(int c) { return dims_[static_cast<std::size_t>(find(c))]; }
   void default_dims();
+  int new_domain_class();
+  int domain_root(int c);
+  void set_domain(int c, const Domain* d, const SourceLoc& loc, const std::string& why);
+  void unify_domains(int a, int b, const SourceLoc& loc, const std::string& where);
+  const Domain* domain_of(int c) { return domain_[static_cast<std::size_t>(domain_root(c))]; }
+  const Domain* eval_domain(const lang::Arg& a, Instance& scope, const std::string& what);
 
   // evaluate.cpp
   Ref lookup(Instance& scope, const std::string& name, const SourceLoc& loc);
@@ -244,6 +254,9 @@ class Elaborator {
   std::vector<NetBond> bonds_;
   std::vector<int> uf_, dims_;
   std::vector<std::string> dim_why_;
+  std::vector<int> duf_;
+  std::vector<const Domain*> domain_;
+  std::vector<std::string> domain_why_;
   std::vector<Cluster> clusters_;
   std::map<std::pair<const Expr*, const Instance*>, Value> integrals_;
   std::set<std::string> columns_;

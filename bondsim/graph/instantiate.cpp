@@ -54,15 +54,15 @@ struct ElementSpec {
 
 const std::vector<ElementSpec>& element_specs() {
   static const std::vector<ElementSpec> specs = {
-      {"Se", Kind::Se, "e", {"e"}},
-      {"Sf", Kind::Sf, "f", {"f"}},
-      {"I", Kind::I, "I", {"I", "f", "f0", "p0"}},
-      {"C", Kind::C, "C", {"C", "k", "e", "q0"}},
-      {"R", Kind::R, "R", {"R", "e", "f"}},
-      {"TF", Kind::TF, "m", {"m"}},
-      {"MTF", Kind::MTF, "m", {"m"}},
-      {"GY", Kind::GY, "r", {"r"}},
-      {"MGY", Kind::MGY, "r", {"r"}},
+      {"Se", Kind::Se, "e", {"e", "domain"}},
+      {"Sf", Kind::Sf, "f", {"f", "domain"}},
+      {"I", Kind::I, "I", {"I", "f", "f0", "p0", "domain"}},
+      {"C", Kind::C, "C", {"C", "k", "e", "q0", "domain"}},
+      {"R", Kind::R, "R", {"R", "e", "f", "domain"}},
+      {"TF", Kind::TF, "m", {"m", "domain", "domain2"}},
+      {"MTF", Kind::MTF, "m", {"m", "domain", "domain2"}},
+      {"GY", Kind::GY, "r", {"r", "domain", "domain2"}},
+      {"MGY", Kind::MGY, "r", {"r", "domain", "domain2"}},
   };
   return specs;
 }
@@ -215,6 +215,9 @@ void Elaborator::bind_arguments(Instance& inst, const Stmt* decl) {
     else
       v = eval_const(*s.value, inst, "parameter " + key);
     if (auto o = opts_.parameter_overrides.find(key); o != opts_.parameter_overrides.end()) {
+      if (!v.is_scalar())
+        throw ModelError(s.name_loc, "found --set " + key + "=" + number_text(o->second) + " for parameter " + key +
+                                         ", which is " + shape_text(v) + ", expected --set only for scalar parameters");
       v = Value::scalar(sys_.pool.constant(o->second));
       used_overrides_.insert(key);
     }
@@ -265,6 +268,14 @@ void Elaborator::declare(Instance& inst, const Stmt& s) {
       n.port_of = &inst;
       n.port_out = s.port_out;
       n.slot_class.push_back(new_class());
+      n.slot_domain.push_back(new_domain_class());
+      if (!s.unit.empty()) {
+        const Domain* d = find_domain(s.unit);
+        if (!d)
+          throw ModelError(s.name_loc, "found unknown domain \"" + s.unit + "\" for port " + n.path +
+                                           ", expected one of: " + join(domain_names()));
+        set_domain(n.slot_domain[0], d, s.name_loc, "port " + n.path + " is declared " + s.unit);
+      }
       if (!s.shape.empty())
         set_dim(n.slot_class[0], eval_int(*s.shape[0], inst, "the dimension of port " + n.path, 1),
                 s.shape[0]->loc, "port " + n.path + " is declared");
@@ -326,19 +337,48 @@ void Elaborator::declare_element(Instance& inst, const Stmt& s, Kind kind) {
   const bool junction = is_junction(kind);
   const std::size_t slots = junction ? 0 : (is_two_port(kind) ? 2 : 1);
   n.slot_edge.assign(slots, -1);
-  for (std::size_t i = 0; i < (junction ? 1 : slots); ++i) n.slot_class.push_back(new_class());
+  for (std::size_t i = 0; i < (junction ? 1 : slots); ++i) {
+    n.slot_class.push_back(new_class());
+    n.slot_domain.push_back(new_domain_class());
+  }
   if (!s.shape.empty()) {
     const int d = eval_int(*s.shape[0], inst, "the dimension of " + n.path, 1);
     for (int c : n.slot_class) set_dim(c, d, s.shape[0]->loc, n.path + " is declared");
   }
+  // The domain (units) of the bonds: `domain` for the element's (first) port, `domain2`
+  // for a two-port's p2 (a TF's p2 shares p1's unless given).
+  const Domain* domain2 = nullptr;
+  bool has_domain2 = false;
+  for (const lang::Arg& a : s.args) {
+    if (a.name == "domain") {
+      const Domain* d = eval_domain(a, inst, "the domain of " + n.path);
+      for (std::size_t i = 0; i < n.slot_domain.size(); ++i) {
+        if (i == 1 && (kind == Kind::GY || kind == Kind::MGY)) continue;
+        set_domain(n.slot_domain[i], d, a.loc, n.path + " is declared " + d->name);
+      }
+    } else if (a.name == "domain2" && is_two_port(kind)) {
+      domain2 = eval_domain(a, inst, "the domain of " + n.path + ".p2");
+      has_domain2 = true;
+    }
+  }
+  if (has_domain2) {
+    if (kind == Kind::TF || kind == Kind::MTF) {  // domain2 overrides the shared domain
+      const int c = new_domain_class();
+      n.slot_domain[1] = c;
+    }
+    for (const lang::Arg& a : s.args)
+      if (a.name == "domain2") set_domain(n.slot_domain[1], domain2, a.loc, n.path + ".p2 is declared " + domain2->name);
+  }
   if (junction) {
-    if (!s.args.empty())
-      throw ModelError(s.args[0].loc, "found an argument for junction " + n.path +
-                                          ", expected none ('" + s.type + " " + s.name + ";')");
+    for (const lang::Arg& a : s.args)
+      if (a.name != "domain")
+        throw ModelError(a.loc, "found an argument for junction " + n.path +
+                                    ", expected none but domain ('" + s.type + " " + s.name + ";')");
   } else {
     const ElementSpec& spec = *find_spec(s.type);
     for (const lang::Arg& a : s.args) {
       const std::string name = a.name.empty() ? spec.primary : a.name;
+      if (name == "domain" || name == "domain2") continue;  // done above
       bool ok = false;
       for (const auto& x : spec.args) ok = ok || x == name;
       if (!ok)
@@ -385,6 +425,15 @@ void Elaborator::declare_element(Instance& inst, const Stmt& s, Kind kind) {
   sym.loc = s.name_loc;
   sym.node = id;
   declare_symbol(inst, s.name, std::move(sym));
+}
+
+const Domain* Elaborator::eval_domain(const lang::Arg& a, Instance& scope, const std::string& what) {
+  const Value v = eval_const(*a.value, scope, what);
+  const Domain* d = v.is_string ? find_domain(v.str) : nullptr;
+  if (!d)
+    throw ModelError(lang::first_loc(*a.value), "found " + (v.is_string ? "\"" + v.str + "\"" : shape_text(v)) +
+                                                    " as " + what + ", expected one of: " + join(domain_names()));
+  return d;
 }
 
 void Elaborator::declare_variable(Instance& inst, const Stmt& s) {

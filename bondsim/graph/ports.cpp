@@ -30,8 +30,9 @@ void Elaborator::ensure_bond_vars(NetBond& b) {
     if (stage_ == Stage::Final) throw std::logic_error("bond without a dimension in the final stage");
     throw NotYet{};
   }
-  b.e = new_vars(b.name + ".e", dim, 1, "", {}, false, b.loc);
-  b.f = new_vars(b.name + ".f", dim, 1, "", {}, false, b.loc);
+  const Domain* d = domain_of(b.domain_class);
+  b.e = new_vars(b.name + ".e", dim, 1, d ? d->effort : "", {}, false, b.loc);
+  b.f = new_vars(b.name + ".f", dim, 1, d ? d->flow : "", {}, false, b.loc);
   b.vars = true;
 }
 
@@ -85,10 +86,14 @@ Value Elaborator::state_of(int node) {
   if (stage_ == Stage::Structure) throw NotYet{};
   const int dim = dim_of(n.slot_class[0]);
   if (dim == 0) throw NotYet{};
-  if (n.kind == Kind::I) {
-    ensure_args(node);
-    const Value& inertia = n.args.count("I") ? *n.args.at("I").value : Value{};
-    if (n.args.count("I") && is_constant(sys_.pool, inertia))  // linear: p = I f
+  if (n.kind == Kind::I && n.args.count("I")) {
+    // Only the inertia decides the form (its other arguments may use x.p itself).
+    ElemArg& a = n.args.at("I");
+    if (!a.value) {
+      a.value = eval(*a.expr, *a.scope);
+      apply_arg_dims(node, "I", *a.value);
+    }
+    if (is_constant(sys_.pool, *a.value))  // linear: the state is the flow, p = I f
       return alg_.mul(square_param(n, "I", dim), port_f(node, 0), n.loc);
   }
   if (n.state < 0) {
@@ -102,7 +107,9 @@ Value Elaborator::state_of(int node) {
       start = constant_values(sys_.pool, v);
       fixed = true;
     }
-    const auto ids = new_vars(n.path + (is_c ? ".q" : ".p"), dim, 1, "", start, fixed, n.loc);
+    const Domain* d = domain_of(n.slot_domain[0]);
+    const std::string unit = d ? (is_c ? d->displacement : d->momentum) : "";
+    const auto ids = new_vars(n.path + (is_c ? ".q" : ".p"), dim, 1, unit, start, fixed, n.loc);
     n.state = static_cast<int>(ids[0]);
   }
   Value v = Value::matrix(dim, 1, {});

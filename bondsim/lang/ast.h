@@ -96,7 +96,7 @@ struct Stmt {
   std::vector<ExprPtr> shape;  // [n] or [r, c]
   ExprPtr value;            // Parameter/Signal/Output/Equation rhs/Variable guess/State start
   ExprPtr lhs;              // Equation
-  std::string unit;         // Variable/State
+  std::string unit;         // Variable/State: the unit; Port: the domain
   bool port_out = false;    // Port: reference direction out of the component
   std::vector<Arg> args;    // Instance, Annotate, Ipc, Run
   std::vector<BondEnd> chain;        // Bond: chain[0] -> chain[1] ...

@@ -194,6 +194,7 @@ class Parser {
       next();
       s.port_out = true;
     }
+    if (at(Tok::String)) s.unit = next().text;  // the port's domain, e.g. "rotation"
     if (s.shape.size() > 1)
       throw dae::ModelError(s.name_loc, "found a matrix shape for port " + s.name +
                                             ", expected one dimension [n]");

@@ -295,6 +295,19 @@ TEST(ElaborationErrors, SetOfAnUnknownParameter) {
   }
 }
 
+TEST(ElaborationErrors, SetOfAVectorParameter) {
+  LoadOptions opt;
+  opt.parameter_overrides["g"] = 1;
+  try {
+    load_model_text("model m {\n  parameter g = [0, 0, -9.81];\n}", "err.bgm", opt);
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "err.bgm:2:13: error: found --set g=1 for parameter g, which is a 3-vector, expected --set only for "
+              "scalar parameters");
+  }
+}
+
 TEST(ElaborationErrors, DimensionNotesNameBothSources) {
   try {
     load_model_text(R"(model m {

@@ -109,3 +109,66 @@ TEST(ScalarElements, ParameterOverrideFromTheCommandLine) {
 }
 
 }  // namespace
+
+namespace {
+
+// The momentum forms of I: a flow law f(p), and a varying inertia (p = I(t) f).
+TEST(ScalarElements, InertiaWithMomentumState) {
+  auto lm = load_model_text(R"(
+model m {
+  Se s (e = 3);
+  I body (f = body.p / 2 + body.p^3, p0 = 0.4);
+  bond s -> body;
+}
+)", "m.bgm", {});
+  EXPECT_TRUE(var(lm.system, "body.p").start_fixed);
+  EXPECT_EQ(var(lm.system, "body.p").start, 0.4);
+  Point p;
+  const double mom = 0.7;
+  p.y = {{"body.e", 3}, {"body.f", mom / 2 + mom * mom * mom}, {"body.p", mom}};
+  p.yp = {{"body.p", 3}};
+  EXPECT_LT(evaluate_at(lm.system, p).max_abs, kTol);
+  lm = load_model_text(R"(
+model m {
+  Se s (e = 3);
+  I body (I = 1 + t, p0 = 2);
+  bond s -> body;
+}
+)", "m.bgm", {});
+  p.t = 1.5;
+  p.y = {{"body.e", 3}, {"body.f", 2.0 / 2.5}, {"body.p", 2.0}};
+  p.yp = {{"body.p", 3}};
+  EXPECT_LT(evaluate_at(lm.system, p).max_abs, kTol);
+}
+
+TEST(ScalarElements, InertiaInitialMomentumOfAConstantInertia) {
+  // p0 of a constant inertia becomes the initial flow p0 / I on the bond.
+  const auto lm = load_model_text("model m { Se s (e = 0); I body (4, p0 = 2); bond s -> body; }", "m.bgm", {});
+  EXPECT_TRUE(var(lm.system, "body.f").start_fixed);
+  EXPECT_EQ(var(lm.system, "body.f").start, 0.5);
+  // With the bond drawn against the inertia, the bond's flow starts at minus that.
+  const auto rev = load_model_text("model m { Se s (e = 0); I body (4, f0 = 2); bond body -> s; }", "m.bgm", {});
+  EXPECT_EQ(var(rev.system, "s.f").start, -2.0);
+}
+
+TEST(ScalarElements, ComplianceAndConductanceForms) {
+  const auto lm = load_model_text(R"(
+model m {
+  Sf src (f = 0.2);
+  0 p;
+  C tank (C = 0.5, q0 = 1);
+  R valve (f = 3 * sqrt(valve.e));
+  bond src -> p -> tank;
+  bond p -> valve;
+}
+)", "m.bgm", {});
+  // q = C e => e = 2 q; valve flow 3 sqrt(e); tank inflow = 0.2 - valve flow.
+  const double q = 1.3, e = 2 * q, fv = 3 * std::sqrt(e);
+  Point pt;
+  pt.y = {{"src.e", e}, {"src.f", 0.2}, {"tank.e", e}, {"tank.f", 0.2 - fv}, {"valve.e", e}, {"valve.f", fv},
+          {"tank.q", q}};
+  pt.yp = {{"tank.q", 0.2 - fv}};
+  EXPECT_LT(evaluate_at(lm.system, pt).max_abs, kTol);
+}
+
+}  // namespace
