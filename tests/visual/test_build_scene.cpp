@@ -151,8 +151,9 @@ TEST(BuildScene, SameItemInTwoBodiesAndTwiceInOneSet) {
 TEST(BuildScene, ProbeDefaultsToTheModelFrameAndMayReferAnyBody) {
   const bv::Scene s = build(
       "Robot R Joint 1 revolute z Joint 2 revolute x;\n"
-      "Probe A R#2 (shift x 3);  Probe B R refer R#1; Probe C R#1 refer R#2;");
-  ASSERT_EQ(s.probes.size(), 3u);
+      "Probe A R#2 (shift x 3);  Probe B R refer R#1; Probe C R#1 refer R#2; Probe D R#0 refer R;");
+  ASSERT_EQ(s.probes.size(), 4u);
+  EXPECT_EQ(s.probes[3].body, 0);  // SYSTEM#0 is SYSTEM
   EXPECT_EQ(s.probes[0].body, 2);
   EXPECT_EQ(s.probes[0].refer, 0);
   EXPECT_EQ(s.probes[1].body, 0);
@@ -229,4 +230,21 @@ TEST(BuildSceneErrors, InvalidShapeGeometry) {
             "(edges meeting only at shared corners)");
   EXPECT_EQ(error_of("Project P;\nmodule M vertices (0 0 0 1 0 0 2 0 0) faces ((0 1 2));"),
             "t.scn:2:8: error: face 1 has no area in module 'M', expected faces with area");
+}
+
+TEST(BuildSceneErrors, DamagedTable1FailsWithALocatedError) {
+  // Each one-character deletion of Table 1 either builds or is a ScriptError with a
+  // location inside the text: the semantic checks never crash or throw anything else.
+  const std::string text = bt::read_text(bt::paper_script("impact_pendulum_v1.scn"));
+  int errors = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    try {
+      build(text.substr(0, i) + text.substr(i + 1));
+    } catch (const bv::ScriptError& e) {
+      ++errors;
+      EXPECT_GE(e.where().line, 1) << i;
+      EXPECT_GE(e.where().column, 1) << i;
+    }
+  }
+  EXPECT_GT(errors, 0);
 }

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "tests/visual/script_files.h"
 #include "visual/script/parser.h"
 
 namespace bv = bondsim::visual;
@@ -161,4 +164,26 @@ TEST(ParserErrors, ShapeOptions) {
   EXPECT_EQ(error_of("Project P;\nPart X scale 0;"),
             "t.scn:2:14: error: '0', expected a positive number (scale: the factor that turns the "
             "file's units into mm)");
+}
+
+TEST(ParserErrors, DamagedPaperScriptsFailWithALocatedError) {
+  // Every truncation and every one-character deletion of the paper's scripts either
+  // parses or is a ScriptError located inside the text: never another exception, never
+  // a crash (the sanitizer build runs this too).
+  for (const char* name : {"impact_pendulum_v1.scn", "impact_pendulum_v2.scn", "abb_irb1600_12.scn"}) {
+    const std::string text = bondsim::testing::read_text(bondsim::testing::paper_script(name));
+    ASSERT_FALSE(text.empty()) << name;
+    const int lines = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 1;
+    auto check = [&](const std::string& damaged, std::size_t at) {
+      try {
+        bv::parse_script_text(damaged, "t.scn");
+      } catch (const bv::ScriptError& e) {
+        EXPECT_GE(e.where().line, 1) << name << " @" << at;
+        EXPECT_LE(e.where().line, lines) << name << " @" << at;
+        EXPECT_GE(e.where().column, 1) << name << " @" << at;
+      }
+    };
+    for (std::size_t n = 0; n < text.size(); ++n) check(text.substr(0, n), n);
+    for (std::size_t i = 0; i < text.size(); ++i) check(text.substr(0, i) + text.substr(i + 1), i);
+  }
 }
