@@ -107,6 +107,37 @@ TEST(KinematicsIrb1600, JointAxesAreTheDhZAxesWithTheSameSign) {
   }
 }
 
+TEST(KinematicsIrb1600, BodyFramesDifferFromDhFramesByAConstantRotation) {
+  // Body k of the script and DH frame k are both fixed in link k, so at every pose they
+  // differ by the same rotation (DH frames are turned, e.g. theta_6 + pi): the whole
+  // chain agrees, not only the flange position.
+  const bv::Scene& s = robot();
+  auto dh_frames = [](const bt::Irb1600Angles& q) {
+    std::vector<Eigen::Matrix3d> R{Eigen::Matrix3d::Identity()};
+    Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+    for (int i = 1; i <= 6; ++i) {
+      T = T * bt::irb1600_a_eq1(i, q[static_cast<std::size_t>(i - 1)]);
+      R.push_back(T.block<3, 3>(0, 0));
+    }
+    return R;
+  };
+  const auto dh0 = dh_frames({});
+  const auto sc0 = bv::body_frames(s, bv::Pose::Zero(6));
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    bt::Irb1600Angles q{};
+    for (auto& v : q) v = u(rng);
+    const auto dh = dh_frames(q);
+    const auto sc = bv::body_frames(s, pose_of(q));
+    for (std::size_t k = 1; k <= 6; ++k) {
+      const Eigen::Matrix3d c0 = sc0[k].linear().transpose() * dh0[k];
+      const Eigen::Matrix3d c = sc[k].linear().transpose() * dh[k];
+      EXPECT_LT((c - c0).cwiseAbs().maxCoeff(), 1e-12) << "body " << k << " trial " << trial;
+    }
+  }
+}
+
 TEST(KinematicsIrb1600, PartsAreDrawnInWorldCoordinatesAtTheZeroPose) {
   // Each body's mesh placed by its frame at the zero pose must be the part file's own
   // coordinates: that is what Table 4's shifts (x -150 z -486.5 for body 2, ...) undo.
