@@ -2,10 +2,10 @@
 // cluster of the model, and `dot -Tsvg` accepts it (skipped when Graphviz is absent).
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "bondsim/graph/graphviz.h"
@@ -17,16 +17,33 @@ namespace fs = std::filesystem;
 
 std::string model_path() { return std::string(BONDSIM_TEST_MODELS) + "/drive.bgm"; }
 
-int count(const std::string& s, const std::regex& re) {
-  return static_cast<int>(std::distance(std::sregex_iterator(s.begin(), s.end(), re), std::sregex_iterator()));
+// Occurrences of `what` in `s`.  (No std::regex: GCC 12 warns inside it under ASan.)
+int count(const std::string& s, const std::string& what) {
+  int n = 0;
+  for (std::size_t i = s.find(what); i != std::string::npos; i = s.find(what, i + 1)) ++n;
+  return n;
+}
+
+// Lines declaring a node: "n<digits> [" after the indentation.
+int node_lines(const std::string& dot) {
+  std::istringstream in(dot);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t b = line.find_first_not_of(' ');
+    if (b == std::string::npos || line[b] != 'n') continue;
+    std::size_t i = b + 1;
+    while (i < line.size() && std::isdigit(static_cast<unsigned char>(line[i]))) ++i;
+    if (i > b + 1 && line.compare(i, 2, " [") == 0) ++n;
+  }
+  return n;
 }
 
 TEST(Graphviz, NodesBondsAndClusters) {
   const auto lm = bondsim::graph::load_model(model_path(), {});
   const std::string dot = bondsim::graph::to_dot(lm.graph, lm.system.name);
   EXPECT_EQ(dot.rfind("digraph \"drive\" {", 0), 0u);
-  EXPECT_EQ(count(dot, std::regex(R"(^\s*n\d+ \[)", std::regex::multiline)), static_cast<int>(lm.graph.nodes.size()));
-  EXPECT_EQ(count(dot, std::regex(R"(n\d+ -> n\d+)")), static_cast<int>(lm.graph.bonds.size()));
+  EXPECT_EQ(node_lines(dot), static_cast<int>(lm.graph.nodes.size()));
+  EXPECT_EQ(count(dot, " -> n"), static_cast<int>(lm.graph.bonds.size()));
   EXPECT_EQ(lm.graph.bonds.size(), 9u);
   EXPECT_NE(dot.find("subgraph cluster_1 {"), std::string::npos);
   EXPECT_NE(dot.find("label=\"motor : Motor\""), std::string::npos);
@@ -35,7 +52,7 @@ TEST(Graphviz, NodesBondsAndClusters) {
   EXPECT_NE(dot.find("label=\"I:rotor\""), std::string::npos);
   EXPECT_NE(dot.find("xlabel=\"current\""), std::string::npos);
   // The vector bond behind the gear is drawn thick with its dimension.
-  EXPECT_EQ(count(dot, std::regex(R"(penwidth=2.2, label="3")")), 3);
+  EXPECT_EQ(count(dot, "penwidth=2.2, label=\"3\""), 3);
   // Every bond of this model has one power direction: no undirected edges.
   EXPECT_EQ(dot.find("dir=none"), std::string::npos);
   EXPECT_EQ(dot.find("dir=both"), std::string::npos);
