@@ -8,6 +8,7 @@ add_executable(bondsim
   cmd_run.cpp
   cmd_check.cpp
   cmd_plot.cpp
+  cmd_graph.cpp
 )
 target_link_libraries(bondsim PRIVATE bondsim_graph bondsim_dae bondsim_solve bondsim_sinks
   bondsim_plot CLI11::CLI11)

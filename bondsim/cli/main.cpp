@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   bondsim::cli::add_run_command(app, exit_code);
   bondsim::cli::add_check_command(app, exit_code);
   bondsim::cli::add_plot_command(app, exit_code);
+  bondsim::cli::add_graph_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
