@@ -173,6 +173,9 @@ Instance* Elaborator::instantiate(const lang::ComponentDef& def, Instance* paren
     if (s.kind != StmtKind::Instance) continue;
     auto it = prog_.components.find(s.type);
     if (it == prog_.components.end()) continue;
+    if (!s.shape.empty())
+      throw ModelError(s.shape[0]->loc, "found a dimension for instance " + inst.sub(s.name) + " of component " +
+                                            s.type + ", expected none (its ports declare their dimensions)");
     Instance* child = instantiate(*it->second, &inst, &s, inst.sub(s.name));
     Symbol sym;
     sym.kind = Symbol::Kind::Child;
