@@ -9,7 +9,8 @@ add_executable(bondsim
   cmd_check.cpp
   cmd_plot.cpp
   cmd_graph.cpp
+  cmd_info.cpp
 )
 target_link_libraries(bondsim PRIVATE bondsim_graph bondsim_dae bondsim_solve bondsim_sinks
-  bondsim_plot CLI11::CLI11)
+  bondsim_plot bondsim_multibody_builtins CLI11::CLI11)
 bondsim_defaults(bondsim)

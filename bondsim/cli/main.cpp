@@ -3,6 +3,8 @@
 
 #include "bondsim/cli/commands.h"
 #include "bondsim/dae/diagnostic.h"
+#include "bondsim/graph/builtins.h"
+#include "bondsim/multibody/builtins.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"bondsim: bond-graph models (text files) simulated as DAEs with SUNDIALS IDA"};
@@ -13,6 +15,9 @@ int main(int argc, char** argv) {
   bondsim::cli::add_check_command(app, exit_code);
   bondsim::cli::add_plot_command(app, exit_code);
   bondsim::cli::add_graph_command(app, exit_code);
+  bondsim::cli::add_info_command(app, exit_code);
+  // The multibody library's mesh builtins (mesh_volume, mesh_com, mesh_inertia).
+  bondsim::multibody::register_multibody_builtins(bondsim::graph::builtin_registry());
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
