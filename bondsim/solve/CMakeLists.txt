@@ -8,5 +8,6 @@ add_library(bondsim_solve
 target_include_directories(bondsim_solve PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bondsim_solve PUBLIC bondsim_dae Eigen3::Eigen
   SUNDIALS::ida_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
-  SUNDIALS::sunlinsolklu_shared SUNDIALS::sunmatrixsparse_shared SUNDIALS::sunmatrixdense_shared)
+  SUNDIALS::sunlinsolklu_shared SUNDIALS::sunmatrixsparse_shared SUNDIALS::sunmatrixdense_shared
+  SUNDIALS::sunnonlinsolnewton_shared)
 bondsim_defaults(bondsim_solve)

@@ -5,6 +5,7 @@
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunmatrix/sunmatrix_sparse.h>
+#include <sunnonlinsol/sunnonlinsol_newton.h>
 
 #include <cmath>
 #include <cstring>
@@ -33,6 +34,13 @@ void error_cb(int code, const char* /*module*/, const char* function, char* msg,
   self(ud).error(code, function, msg);
 }
 
+int newton_test_cb(SUNNonlinearSolver nls, N_Vector /*ycor*/, N_Vector del, sunrealtype tol,
+                   N_Vector ewt, void* ud) {
+  int m = 0;
+  if (SUNNonlinSolGetCurIter(nls, &m) != SUN_NLS_SUCCESS) return -1;
+  return self(ud).newton_converged(m, N_VWrmsNorm(del, ewt), tol);
+}
+
 void check(int flag, const char* what) {
   if (flag < 0) throw std::runtime_error(std::string("IDA setup failed: ") + what);
 }
@@ -54,6 +62,11 @@ IdaIntegrator::IdaIntegrator(const dae::CompiledDae& model, const SolverOptions&
   yp_.reset(N_VNew_Serial(n, ctx_.get()));
   id_.reset(N_VNew_Serial(n, ctx_.get()));
   if (!y_ || !yp_ || !id_) throw std::runtime_error("SUNDIALS: out of memory");
+  // Fused vector operations: IDA's interpolation to every output time
+  // (N_VLinearCombination over the history) becomes one pass instead of k; IDA's own
+  // vectors are clones of y_ and inherit this.
+  N_VEnableFusedOps_Serial(y_.get(), SUNTRUE);
+  N_VEnableFusedOps_Serial(yp_.get(), SUNTRUE);
   N_VConst(0.0, yp_.get());
   double* id = N_VGetArrayPointer(id_.get());
   for (std::size_t i = 0; i < model.size(); ++i)
@@ -95,6 +108,18 @@ bool IdaIntegrator::restart(double t, double tout1) {
   last_error_.clear();
   if (!initialised_) {
     check(IDAInit(mem, residual_cb, t, y_.get(), yp_.get()), "IDAInit");
+    // IDA's own Newton convergence test carries its rate estimate from one step to the
+    // next; once a (nearly linear) step converged fast, the next step's first correction
+    // is accepted however large it is.  With the algebraic unknowns out of the error
+    // test nothing catches that: the multibody models' constraint forces then ring
+    // from step to step (a 4-link arm showed residuals of 0.1 in accepted steps and
+    // drive torques off by 10%).  Same Newton, but each step's test starts afresh
+    // (newton_converged).
+    nls_.reset(SUNNonlinSol_Newton(y_.get(), ctx_.get()));
+    if (!nls_) throw std::runtime_error("SUNDIALS: cannot create the Newton solver");
+    check(IDASetNonlinearSolver(mem, nls_.get()), "nonlinear solver");
+    if (SUNNonlinSolSetConvTestFn(nls_.get(), newton_test_cb, this) != SUN_NLS_SUCCESS)
+      throw std::runtime_error("IDA setup failed: Newton convergence test");
     check(IDASStolerances(mem, options_.rtol, options_.atol), "tolerances");
     check(IDASetLinearSolver(mem, ls_.get(), A_.get()), "linear solver");
     check(IDASetJacFn(mem, jacobian_cb), "Jacobian");
@@ -158,6 +183,21 @@ void IdaIntegrator::add_counters(RunStats& s) {
   s.error_test_fails += c.etf - baseline_.etf;
   s.root_evals += c.ge - baseline_.ge;
   baseline_ = c;
+}
+
+// IDA's criterion (the correction norm, in IDA's error weights, times the estimated
+// rate/(1 - rate), within tol), except that the rate is estimated within this step
+// only: before a second iteration it is taken as 20/21 (IDA's own choice right after a
+// fresh Jacobian), so a first correction passes only if it is already 20 times below tol.
+int IdaIntegrator::newton_converged(int iteration, double correction_norm, double tol) {
+  if (iteration == 0) {
+    first_correction_ = correction_norm;
+    return 20.0 * correction_norm <= tol ? SUN_NLS_SUCCESS : SUN_NLS_CONTINUE;
+  }
+  if (!(first_correction_ > 0.0)) return SUN_NLS_SUCCESS;  // the first correction was zero
+  const double rate = std::pow(correction_norm / first_correction_, 1.0 / iteration);
+  if (rate > 0.9) return SUN_NLS_CONV_RECVR;  // diverging or too slow: IDA refreshes the Jacobian
+  return rate / (1.0 - rate) * correction_norm <= tol ? SUN_NLS_SUCCESS : SUN_NLS_CONTINUE;
 }
 
 int IdaIntegrator::residual(double t, const double* y, const double* yp, double* r) {

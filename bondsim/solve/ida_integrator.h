@@ -45,6 +45,7 @@ class IdaIntegrator {
   int jacobian(double t, double cj, const double* y, const double* yp, SUNMatrix J);
   int root_functions(double t, const double* y, const double* yp, double* g);
   void error(int code, const char* function, const char* message);
+  int newton_converged(int iteration, double correction_norm, double tol);
 
  private:
   struct Counters {
@@ -61,6 +62,8 @@ class IdaIntegrator {
   VectorHandle y_, yp_, id_;
   MatrixHandle A_;
   LinearSolverHandle ls_;
+  NonlinearSolverHandle nls_;  // declared before mem_: IDA is freed first
+  double first_correction_ = 0.0;
   IdaHandle mem_;
   bool sparse_ = false;
   bool initialised_ = false;
