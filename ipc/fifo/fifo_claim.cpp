@@ -52,7 +52,7 @@ FifoClaim::FifoClaim(const std::string& name, const std::string& dir, bool clean
   }
   if (cleanup_on_signal) {
     cleanup_ = std::make_unique<FifoCleanup>(
-        std::vector<std::string>{paths_.c2s, paths_.s2c, paths_.client_lock, paths_.lock});
+        std::vector<std::string>{paths_.c2s, paths_.s2c, next_c2s(), next_s2c(), paths_.client_lock, paths_.lock});
   }
   ignore_sigpipe();
 }
@@ -61,6 +61,8 @@ FifoClaim::~FifoClaim() {
   cleanup_.reset();
   ::unlink(paths_.c2s.c_str());
   ::unlink(paths_.s2c.c_str());
+  ::unlink(next_c2s().c_str());
+  ::unlink(next_s2c().c_str());
   ::unlink(paths_.client_lock.c_str());
   // The lock file goes last, while we still hold its flock: a new server that opened it
   // meanwhile sees that its inode is no longer at the path and starts over (take_lock).
@@ -107,7 +109,8 @@ void FifoClaim::clear_stale() {
   const long old_pid = read_pid(lock_fd_);
   // Check both paths before removing either, so a refusal changes nothing.
   bool stale = false;
-  for (const std::string* p : {&paths_.c2s, &paths_.s2c}) {
+  std::string nc = next_c2s(), ns = next_s2c();
+  for (const std::string* p : {&paths_.c2s, &paths_.s2c, &nc, &ns}) {
     struct stat st {};
     if (::lstat(p->c_str(), &st) != 0) {
       if (errno == ENOENT) continue;
@@ -124,27 +127,41 @@ void FifoClaim::clear_stale() {
     stale = true;
   }
   if (!stale) return;
-  ::unlink(paths_.c2s.c_str());
-  ::unlink(paths_.s2c.c_str());
+  for (const std::string* p : {&paths_.c2s, &paths_.s2c, &nc, &ns}) ::unlink(p->c_str());
   std::string who = old_pid ? "process " + std::to_string(old_pid) : std::string("an earlier run");
   std::string state = old_pid && process_alive(old_pid) ? "which no longer serves it" : "which is no longer running";
   notes_.push_back("replaced the stale pipe pair " + paths_.dir + "/" + name_ + ".{c2s,s2c} left by " + who +
                    ", " + state);
 }
 
-void FifoClaim::create_fifos() {
+void FifoClaim::make_fifo(const std::string& path, unsigned long long& ino) {
   struct stat st {};
-  for (const std::string* p : {&paths_.c2s, &paths_.s2c}) {
-    if (::mkfifo(p->c_str(), 0600) != 0) setup_error(sys("create the FIFO", *p));
-    if (::chmod(p->c_str(), 0600) != 0) setup_error(sys("set the mode of", *p));  // whatever the umask
-    if (::lstat(p->c_str(), &st) != 0) setup_error(sys("inspect", *p));
-    (p == &paths_.c2s ? c2s_ino_ : s2c_ino_) = st.st_ino;
-    dev_ = st.st_dev;
-  }
+  if (::mkfifo(path.c_str(), 0600) != 0) setup_error(sys("create the FIFO", path));
+  if (::chmod(path.c_str(), 0600) != 0) setup_error(sys("set the mode of", path));  // whatever the umask
+  if (::lstat(path.c_str(), &st) != 0) setup_error(sys("inspect", path));
+  ino = st.st_ino;
+  dev_ = st.st_dev;
+}
+
+void FifoClaim::create_fifos() {
+  make_fifo(paths_.c2s, c2s_ino_);
+  make_fifo(paths_.s2c, s2c_ino_);
   const std::string pid = std::to_string(::getpid()) + "\n";
   if (::ftruncate(lock_fd_, 0) != 0 || ::pwrite(lock_fd_, pid.data(), pid.size(), 0) < 0) {
     setup_error(sys("write our pid to", paths_.lock));
   }
+}
+
+void FifoClaim::renew_fifos() {
+  unsigned long long c2s = 0, s2c = 0;
+  ::unlink(next_c2s().c_str());
+  ::unlink(next_s2c().c_str());
+  make_fifo(next_c2s(), c2s);
+  make_fifo(next_s2c(), s2c);
+  if (::rename(next_c2s().c_str(), paths_.c2s.c_str()) != 0) setup_error(sys("replace", paths_.c2s));
+  c2s_ino_ = c2s;
+  if (::rename(next_s2c().c_str(), paths_.s2c.c_str()) != 0) setup_error(sys("replace", paths_.s2c));
+  s2c_ino_ = s2c;
 }
 
 bool FifoClaim::is_ours(int fd, const std::string& path) const {

@@ -32,11 +32,20 @@ class FifoClaim {
   const std::vector<std::string>& notes() const { return notes_; }
   // True if `fd` is the FIFO this claim created at `path` (not something put there since).
   bool is_ours(int fd, const std::string& path) const;
+  // Puts a fresh FIFO pair at the paths (atomically, by rename) once a client has
+  // opened the current one: each session has pipes of its own, so a client that comes
+  // while the last session is still closing cannot open its pipes, and waits (ENXIO)
+  // until the server opens the new pair.
+  void renew_fifos();
 
  private:
   void take_lock();
   void clear_stale();
   void create_fifos();
+  void make_fifo(const std::string& path, unsigned long long& ino);
+
+  std::string next_c2s() const { return paths_.c2s + ".next"; }
+  std::string next_s2c() const { return paths_.s2c + ".next"; }
 
   std::string name_;
   FifoPaths paths_;

@@ -76,7 +76,7 @@ std::unique_ptr<Connection> fifo_connect(const std::string& name, const std::str
       if (check_fifo(p.c2s) && check_fifo(p.s2c)) {
         missing = Missing::Server;
         if (lock_fd < 0) lock_fd = take_client_lock(p, name);
-        const int in = ::open(p.s2c.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+        const int in = open_fifo_for_reading(p.s2c);
         if (in >= 0) {
           const int out = ::open(p.c2s.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
           if (out >= 0) {

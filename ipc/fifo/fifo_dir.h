@@ -6,6 +6,7 @@
 //   DIR/NAME.s2c     server -> client FIFO
 //   DIR/NAME.lock    flock'ed by the serving process for as long as it serves (holds its pid)
 //   DIR/NAME.client  flock'ed by the connected client: one client at a time
+//   DIR/NAME.{c2s,s2c}.next  for a moment while the server renews the pair (fifo_claim.h)
 // DIR is $XDG_RUNTIME_DIR/bondsim, or ${TMPDIR:-/tmp}/bondsim-UID without it.
 
 #include <string>
@@ -28,6 +29,11 @@ FifoPaths fifo_paths(const std::string& name, const std::string& dir);
 // no access for group or others.  With `create`, makes it (mode 0700) if missing.
 // Returns false if it is missing and `create` is false.
 bool check_private_dir(const std::string& dir, bool create);
+
+// open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOATIME): without O_NOATIME every
+// read() of a FIFO on a disk file system checks (and may update) the inode's access
+// time, a measurable part of an exchange.  Falls back without it where not permitted.
+int open_fifo_for_reading(const std::string& path);
 
 // "a FIFO", "a regular file", "a directory", ... for messages.
 std::string file_kind(unsigned mode);

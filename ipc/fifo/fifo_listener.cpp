@@ -29,7 +29,7 @@ std::string FifoListener::describe() const {
 
 std::unique_ptr<Connection> FifoListener::accept(Deadline deadline) {
   const FifoPaths& p = claim_->paths();
-  const int in = ::open(p.c2s.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  const int in = open_fifo_for_reading(p.c2s);
   if (in < 0) throw Error(Error::Kind::Setup, "cannot open " + p.c2s + ": " + std::strerror(errno));
   if (!claim_->is_ours(in, p.c2s)) {
     ::close(in);
@@ -59,6 +59,14 @@ std::unique_ptr<Connection> FifoListener::accept(Deadline deadline) {
     ::close(read_fd);
     ::close(out);
     throw Error(Error::Kind::Setup, p.s2c + " was replaced by something else while we served it");
+  }
+  // This client has both ends of this pair open: the next client gets a new pair.
+  try {
+    claim_->renew_fifos();
+  } catch (...) {
+    ::close(read_fd);
+    if (out >= 0) ::close(out);
+    throw;
   }
   auto stream = std::make_unique<FifoStream>(reactor_, read_fd, out);
   return std::make_unique<Connection>(std::move(stream), "the client on " + describe());

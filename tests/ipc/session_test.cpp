@@ -118,8 +118,10 @@ TEST_P(Session, ClientRefusesAWelcomeThatDoesNotFit) {
 }
 
 TEST_P(Session, PersistentServerServesClientsOneAfterAnother) {
+  // Back to back: each client connects while the server may still be closing the last
+  // session (over pipes, that is what the per-session FIFO pair is for).
   auto server = spawn_server({"--persist"});
-  for (int round = 0; round < 3; ++round) {
+  for (int round = 0; round < 20; ++round) {
     Client c = Client::connect(endpoint(), client_options());
     for (std::uint64_t seq = 1; seq <= 5; ++seq) {
       ASSERT_EQ(c.exchange(seq, fake_time(seq), fake_joints(seq, 6)),
