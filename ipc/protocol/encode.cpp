@@ -101,25 +101,43 @@ void encode(const Message& message, std::vector<std::uint8_t>& out) {
   w.patch_u32(length_at, static_cast<std::uint32_t>(payload));
 }
 
-void encode_state(std::uint64_t seq, double t, std::span<const double> values, std::vector<std::uint8_t>& out) {
+namespace {
+// The header and count of a STATE or PROBE frame, with room reserved for the rest.
+void timed_header(WireWriter& w, MessageType type, std::uint64_t seq, double t, std::size_t count,
+                  std::size_t element_bytes) {
   if (!std::isfinite(t)) {
-    throw Error(Error::Kind::Usage, "STATE time is not finite, expected a finite simulation time");
+    throw Error(Error::Kind::Usage, std::string(type_name(type)) + " time is not finite, expected a finite simulation time");
   }
-  const std::size_t payload = 4 + 8 * values.size();
+  const std::size_t payload = 4 + element_bytes * count;
   if (payload > kMaxPayload) {
-    throw Error(Error::Kind::Usage, "STATE payload of " + std::to_string(payload) + " bytes, expected at most " +
-                                        std::to_string(kMaxPayload));
+    throw Error(Error::Kind::Usage, std::string(type_name(type)) + " payload of " + std::to_string(payload) +
+                                        " bytes, expected at most " + std::to_string(kMaxPayload));
   }
-  WireWriter w(out);
   w.reserve(kHeaderSize + payload);
   w.bytes(kMagic);
   w.u16(kProtocolVersion);
-  w.u16(static_cast<std::uint16_t>(MessageType::State));
+  w.u16(static_cast<std::uint16_t>(type));
   w.u32(static_cast<std::uint32_t>(payload));
   w.u64(seq);
   w.f64(t);
-  w.u32(static_cast<std::uint32_t>(values.size()));
+  w.u32(static_cast<std::uint32_t>(count));
+}
+}  // namespace
+
+void encode_state(std::uint64_t seq, double t, std::span<const double> values, std::vector<std::uint8_t>& out) {
+  WireWriter w(out);
+  timed_header(w, MessageType::State, seq, t, values.size(), 8);
   for (double v : values) w.f64(v);
+}
+
+void encode_probe(std::uint64_t seq, double t, std::span<const Point3> points, std::vector<std::uint8_t>& out) {
+  WireWriter w(out);
+  timed_header(w, MessageType::Probe, seq, t, points.size(), 24);
+  for (const auto& p : points) {
+    w.f64(p.x);
+    w.f64(p.y);
+    w.f64(p.z);
+  }
 }
 
 std::vector<std::uint8_t> encode(const Message& message) {

@@ -20,4 +20,7 @@ std::vector<std::uint8_t> encode(const Message& message);
 // client's hot path sends the caller's values as they are.
 void encode_state(std::uint64_t seq, double t, std::span<const double> values, std::vector<std::uint8_t>& out);
 
+// Likewise encode(ProbeReply{seq, t, points}), for the server's hot path.
+void encode_probe(std::uint64_t seq, double t, std::span<const Point3> points, std::vector<std::uint8_t>& out);
+
 }  // namespace bondsim::ipc

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "ipc/protocol/encode.h"
 #include "ipc/protocol/error.h"
 #include "ipc/transport/connection.h"
 
@@ -134,7 +135,9 @@ class Session {
     reply.seq = st.seq;
     reply.t = st.t;
     try {
-      c_.send(reply, deadline_after(o_.handshake_timeout));
+      frame_.clear();
+      encode_probe(reply.seq, reply.t, reply.points, frame_);
+      c_.send_bytes(frame_, deadline_after(o_.handshake_timeout));
     } catch (const Error& e) {
       fail_on(e, "while answering STATE " + at_text(st.seq, st.t));
       return false;
@@ -185,6 +188,7 @@ class Session {
   const Server::Handler& handler_;
   const std::function<void(const std::string&)>& report_;
   std::size_t signals_ = 0;
+  std::vector<std::uint8_t> frame_;  // reused for every PROBE
   SessionSummary s_;
 };
 

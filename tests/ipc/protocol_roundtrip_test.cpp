@@ -104,6 +104,12 @@ TEST(ProtocolRoundTrip, HotPathStateEncodingIsTheSameBytes) {
   encode(State{42, 0.042, q}, slow);
   EXPECT_EQ(fast, slow);
   EXPECT_THROW(encode_state(1, std::numeric_limits<double>::infinity(), q, fast), Error);
+
+  const std::vector<Point3> pts{{1.5, -2.0, 1e300}, {0.0, 0.0, -7.25}};
+  std::vector<std::uint8_t> fast_probe, slow_probe;
+  encode_probe(9, 0.009, pts, fast_probe);
+  encode(ProbeReply{9, 0.009, pts}, slow_probe);
+  EXPECT_EQ(fast_probe, slow_probe);
 }
 
 }  // namespace
