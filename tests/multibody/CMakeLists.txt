@@ -28,3 +28,29 @@ add_executable(test_multibody_builtins test_multibody_builtins.cpp)
 target_link_libraries(test_multibody_builtins PRIVATE bondsim_multibody_builtins GTest::gtest_main)
 bondsim_defaults(test_multibody_builtins)
 gtest_discover_tests(test_multibody_builtins DISCOVERY_TIMEOUT 60)
+
+# The paper's models and the example models, run through the whole engine in process
+# against the references of tests/support/.
+function(multibody_model_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE bondsim_multibody_builtins bondsim_solve bondsim_test_support
+    Boost::headers GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE BONDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  bondsim_defaults(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+multibody_model_test(test_irb1600_model test_irb1600_model.cpp)
+multibody_model_test(test_impact_pendulum_model test_impact_pendulum_model.cpp)
+multibody_model_test(test_free_body_model test_free_body_model.cpp)
+multibody_model_test(test_double_pendulum_model test_double_pendulum_model.cpp)
+multibody_model_test(test_prismatic_joint_model test_prismatic_joint_model.cpp)
+
+# `bondsim info` through the real executable.
+add_executable(test_multibody_info_cli test_info_cli.cpp)
+target_link_libraries(test_multibody_info_cli PRIVATE bondsim_multibody nlohmann_json::nlohmann_json GTest::gtest_main)
+target_include_directories(test_multibody_info_cli PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_multibody_info_cli PRIVATE BONDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BONDSIM_EXE="$<TARGET_FILE:bondsim>")
+add_dependencies(test_multibody_info_cli bondsim)
+bondsim_defaults(test_multibody_info_cli)
+gtest_discover_tests(test_multibody_info_cli DISCOVERY_TIMEOUT 60)

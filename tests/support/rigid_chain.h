@@ -92,16 +92,22 @@ inline Eigen::Vector3d chain_point(const RevoluteChain& chain, const Eigen::Vect
   return pose.p.at(link) + pose.R.at(link) * local;
 }
 
-// Recursive Newton-Euler: joint torques for (q, qd, qdd), gravity included.
-// Forward pass: angular velocity/acceleration and the linear acceleration of each
-// joint origin, starting from a base accelerating at -gravity (which puts gravity into
-// every link's inertial force).  Backward pass: the force and moment each link receives
-// from its parent at its joint origin; the torque is that moment's axis component.
-inline Eigen::VectorXd rne_torques(const RevoluteChain& chain, const Eigen::VectorXd& q,
-                                   const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
+// What each joint transmits: the force f and the moment m (about the joint origin)
+// that link i receives from its parent, in base coordinates.
+struct JointWrenches {
+  std::vector<Eigen::Vector3d> force, moment;
+};
+
+// Recursive Newton-Euler for (q, qd, qdd), gravity included.  Forward pass: angular
+// velocity/acceleration and the linear acceleration of each joint origin, starting from
+// a base accelerating at -gravity (which puts gravity into every link's inertial
+// force).  Backward pass: the force and moment each link receives from its parent at
+// its joint origin.
+inline JointWrenches rne_wrenches(const RevoluteChain& chain, const Eigen::VectorXd& q,
+                                  const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
   const std::size_t n = chain.size();
   if (static_cast<std::size_t>(qd.size()) != n || static_cast<std::size_t>(qdd.size()) != n)
-    throw std::invalid_argument("rne_torques: state sizes");
+    throw std::invalid_argument("rne_wrenches: state sizes");
   const ChainPose pose = chain_pose(chain, q);
   std::vector<Eigen::Vector3d> w(n), dw(n), a(n), F(n), N(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -126,8 +132,11 @@ inline Eigen::VectorXd rne_torques(const RevoluteChain& chain, const Eigen::Vect
     F[i] = L.mass * ac;
     N[i] = Iw * dw[i] + w[i].cross(Iw * w[i]);
   }
-  // Backward pass: f[i], m[i] = force and moment (about p_i) from the parent on link i.
-  std::vector<Eigen::Vector3d> f(n, Eigen::Vector3d::Zero()), m(n, Eigen::Vector3d::Zero());
+  JointWrenches out;
+  out.force.assign(n, Eigen::Vector3d::Zero());
+  out.moment.assign(n, Eigen::Vector3d::Zero());
+  auto& f = out.force;
+  auto& m = out.moment;
   for (std::size_t k = n; k-- > 0;) {
     f[k] += F[k];
     m[k] += N[k] + (pose.c[k] - pose.p[k]).cross(F[k]);
@@ -138,8 +147,17 @@ inline Eigen::VectorXd rne_torques(const RevoluteChain& chain, const Eigen::Vect
       m[pi] += m[k] + (pose.p[k] - pose.p[pi]).cross(f[k]);
     }
   }
-  Eigen::VectorXd tau(static_cast<Eigen::Index>(n));
-  for (std::size_t i = 0; i < n; ++i) tau[static_cast<Eigen::Index>(i)] = pose.z[i].dot(m[i]);
+  return out;
+}
+
+// Joint torques: the axis component of each joint's moment.
+inline Eigen::VectorXd rne_torques(const RevoluteChain& chain, const Eigen::VectorXd& q,
+                                   const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
+  const JointWrenches jw = rne_wrenches(chain, q, qd, qdd);
+  const ChainPose pose = chain_pose(chain, q);
+  Eigen::VectorXd tau(static_cast<Eigen::Index>(chain.size()));
+  for (std::size_t i = 0; i < chain.size(); ++i)
+    tau[static_cast<Eigen::Index>(i)] = pose.z[i].dot(jw.moment[i]);
   return tau;
 }
 
