@@ -5,9 +5,11 @@
 //   ipc_latency [--exchanges 100000] [--rounds 5] [--nagle-exchanges 100]
 //               [--placement different|same|both] [--transport fifo|tcp|both]
 //
-// Each measured configuration runs as `rounds` alternating rounds of bare and bondsim
-// (so slow drift of the machine's load hits both alike), each round in fresh processes,
-// after 1000 unmeasured warm-up exchanges.  "different cores": server on CPU 1, client on
+// Three implementations per configuration: "bare" (blocking read()/write(), the
+// baseline), "ppoll" (bare plus the ppoll() before each read that any implementation
+// with a reply timeout and a stop request needs: the floor), "bondsim" (the library).
+// Each runs `rounds` rounds in rotating order (so slow drift of the machine's load hits
+// all alike), each round in fresh processes, after 1000 unmeasured warm-up exchanges.  "different cores": server on CPU 1, client on
 // CPU 0; "same core": both on CPU 0.  Progress goes to stderr, the table to stdout.
 #include <fcntl.h>
 #include <sched.h>
@@ -58,16 +60,16 @@ ipc::ProbeReply probes_of(const ipc::State& s) {
 // ---- server roles (run in a child process) ----
 
 int serve(const std::string& kind, const std::string& dir, const std::string& name) {
-  if (kind == "bare-fifo") {
-    b::bare_fifo_server(dir + "/c2s", dir + "/s2c");
+  if (kind == "bare-fifo" || kind == "ppoll-fifo") {
+    b::bare_fifo_server(dir + "/c2s", dir + "/s2c", kind == "bare-fifo" ? b::Wait::Blocking : b::Wait::Ppoll);
     return 0;
   }
-  if (kind == "bare-tcp") {
-    b::bare_tcp_server(true, false);
+  if (kind == "bare-tcp" || kind == "ppoll-tcp") {
+    b::bare_tcp_server(true, false, kind == "bare-tcp" ? b::Wait::Blocking : b::Wait::Ppoll);
     return 0;
   }
   if (kind == "nagle-tcp") {
-    b::bare_tcp_server(false, true);
+    b::bare_tcp_server(false, true, b::Wait::Blocking);
     return 0;
   }
   ipc::ServerOptions o;
@@ -142,7 +144,9 @@ std::vector<std::int64_t> bondsim_client(const ipc::Endpoint& where, const std::
 std::vector<std::int64_t> round(const std::string& impl, const std::string& transport, int server_cpu,
                                 const std::string& dir, std::size_t n, int index) {
   const std::string name = "bench" + std::to_string(index);
-  if (impl == "bare" && transport == "fifo") {
+  const bool bare_like = impl == "bare" || impl == "ppoll";
+  const b::Wait wait = impl == "ppoll" ? b::Wait::Ppoll : b::Wait::Blocking;
+  if (bare_like && transport == "fifo") {
     ::unlink((dir + "/c2s").c_str());
     ::unlink((dir + "/s2c").c_str());
     ::mkfifo((dir + "/c2s").c_str(), 0600);
@@ -150,11 +154,11 @@ std::vector<std::int64_t> round(const std::string& impl, const std::string& tran
   }
   const std::string kind = impl == "nagle" ? "nagle-tcp" : impl + "-" + transport;
   std::vector<std::int64_t> ns;
-  if (kind == "bare-fifo") {
+  if (bare_like && transport == "fifo") {
     // Its server blocks in open() until we open too and only then says "ready", so our
     // side opens (and runs) on a thread while we wait for that line.
     std::vector<std::int64_t> all;
-    std::thread client([&] { all = b::bare_fifo_client(dir + "/c2s", dir + "/s2c", kWarmup + n); });
+    std::thread client([&] { all = b::bare_fifo_client(dir + "/c2s", dir + "/s2c", kWarmup + n, wait); });
     const Child c = spawn_server(kind, dir, name, server_cpu);
     client.join();
     reap(c);
@@ -162,10 +166,10 @@ std::vector<std::int64_t> round(const std::string& impl, const std::string& tran
     return ns;
   }
   const Child c = spawn_server(kind, dir, name, server_cpu);
-  if (kind == "bare-tcp" || kind == "nagle-tcp") {
-    const bool no_delay = kind == "bare-tcp";
+  if (bare_like || kind == "nagle-tcp") {
+    const bool no_delay = kind != "nagle-tcp";
     const std::size_t warm = no_delay ? kWarmup : 2;
-    auto all = b::bare_tcp_client(c.port, no_delay, warm + n);
+    auto all = b::bare_tcp_client(c.port, no_delay, warm + n, wait);
     ns.assign(all.begin() + static_cast<std::ptrdiff_t>(warm), all.end());
   } else {
     const ipc::Endpoint where = ipc::parse_endpoint(transport == "fifo" ? name : "127.0.0.1:" + std::to_string(c.port));
@@ -187,7 +191,9 @@ void print_table(const std::vector<Row>& rows) {
   for (const auto& r : rows) {
     std::printf("%-22s %-16s %-8s %8zu %11.1f %11.1f %11.1f", r.transport.c_str(), r.placement.c_str(),
                 r.impl.c_str(), r.s.n, r.s.median_us, r.s.p99_us, r.s.max_us);
-    if (r.ratio > 0) {
+    if (r.ratio > 0 && r.impl == "ppoll") {
+      std::printf(" %8.3f (bare + the waits a timeout needs: the floor)\n", r.ratio);
+    } else if (r.ratio > 0) {
       std::printf(" %8.3f %s\n", r.ratio, r.ratio <= 1.25 ? "met" : "MISSED");
     } else {
       std::printf(" %8s\n", "-");
@@ -217,8 +223,10 @@ int drive(std::size_t n, int rounds, std::size_t nagle_n, const std::string& onl
       if (only_transport != "both" && only_transport != transport) continue;
       std::map<std::string, std::vector<std::int64_t>> samples;
       for (int r = 0; r < rounds; ++r) {
-        const bool bare_first = r % 2 == 0;
-        for (const std::string impl : {bare_first ? "bare" : "bondsim", bare_first ? "bondsim" : "bare"}) {
+        // Rotate the order each round, so drift of the machine's load hits all alike.
+        const std::vector<std::string> order{"bare", "ppoll", "bondsim"};
+        for (std::size_t k = 0; k < order.size(); ++k) {
+          const std::string& impl = order[(k + static_cast<std::size_t>(r)) % order.size()];
           std::cerr << "ipc_latency: " << p.name << ", " << transport << ", " << impl << ", round " << r + 1 << "/"
                     << rounds << " (" << per_round << " exchanges)\n";
           auto ns = round(impl, transport, p.server_cpu, dir, per_round, index++);
@@ -227,9 +235,12 @@ int drive(std::size_t n, int rounds, std::size_t nagle_n, const std::string& onl
       }
       const std::string tname = transport == "fifo" ? "fifo" : "tcp (TCP_NODELAY)";
       Row bare{tname, p.name, "bare", b::summarize(samples["bare"]), 0};
+      Row floor{tname, p.name, "ppoll", b::summarize(samples["ppoll"]), 0};
       Row ours{tname, p.name, "bondsim", b::summarize(samples["bondsim"]), 0};
+      floor.ratio = floor.s.median_us / bare.s.median_us;
       ours.ratio = ours.s.median_us / bare.s.median_us;
       rows.push_back(bare);
+      rows.push_back(floor);
       rows.push_back(ours);
     }
     if (nagle_n > 0 && only_transport != "fifo") {

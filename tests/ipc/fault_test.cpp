@@ -9,7 +9,6 @@
 #include <boost/asio/ip/tcp.hpp>
 
 #include "ipc/protocol/error.h"
-#include "ipc/transport/deadline.h"
 #include "two_process.h"
 
 namespace bondsim::ipc::testing {
@@ -31,11 +30,11 @@ struct Thrown {
 
 template <class F>
 Thrown thrown_by(F&& f) {
-  const auto start = Clock::now();
+  const auto start = std::chrono::steady_clock::now();
   try {
     f();
   } catch (const Error& e) {
-    return {e.kind(), e.what(), std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - start)};
+    return {e.kind(), e.what(), std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start)};
   }
   ADD_FAILURE() << "no ipc::Error thrown";
   return {};
@@ -93,11 +92,11 @@ TEST_P(Fault, ClientKilledMidRun) {
   auto client = spawn_client(*server, {"--count", "0"});  // exchanges until killed
   ASSERT_TRUE(client->expect_line("running").has_value()) << client->stderr_text();
   std::this_thread::sleep_for(50ms);
-  const auto killed_at = Clock::now();
+  const auto killed_at = std::chrono::steady_clock::now();
   client->kill(SIGKILL);
   const auto end = server->wait_for(5s);
   ASSERT_TRUE(end.has_value()) << "the server did not notice the client's death";
-  EXPECT_LT(Clock::now() - killed_at, kNoticeWithin);
+  EXPECT_LT(std::chrono::steady_clock::now() - killed_at, kNoticeWithin);
   EXPECT_EQ(end->end, SessionEnd::PeerLost) << end->message;
   EXPECT_GT(end->states, 0u);
   EXPECT_NE(end->message.find("closed the connection or died"), std::string::npos) << end->message;
