@@ -5,6 +5,7 @@ add_library(bondsim_dae
   derivative.cpp
   substitute.cpp
   alias.cpp
+  explicit.cpp
   matching.cpp
   structure.cpp
   pantelides.cpp

@@ -5,6 +5,7 @@
 
 #include "bondsim/dae/alias.h"
 #include "bondsim/dae/diagnostic.h"
+#include "bondsim/dae/explicit.h"
 #include "bondsim/dae/matching.h"
 #include "bondsim/dae/pantelides.h"
 #include "bondsim/dae/structure.h"
@@ -126,11 +127,130 @@ IndexOneDae analyse(const System& sys) {
   }
   check_structure(g, eq_info, var_info);
 
+  // 2b. Explicit algebraic unknowns (after the check, so its messages speak of the
+  // equations as the model wrote them).
+  std::vector<bool> is_active(sys.vars.size(), false), der_model(sys.vars.size(), false);
+  for (std::size_t c = 0; c < active.size(); ++c) {
+    is_active[active[c]] = true;
+    der_model[active[c]] = differentiated[c];
+  }
+  // Unknowns whose derivative an output or IPC send reads stay: der() of a substituted
+  // unknown would have no meaning in the system.
+  std::vector<bool> keep(sys.vars.size(), false);
+  {
+    std::vector<ExprId> values;
+    for (const Output& o : sys.outputs) values.push_back(o.value);
+    if (sys.ipc)
+      for (const auto& s : sys.ipc->sends) values.push_back(s.value);
+    for (ExprId v : values) {
+      std::vector<ExprId> ls;
+      leaves.collect(v, [](Op op) { return op == Op::Der; }, ls);
+      for (ExprId l : ls) {
+        const ExprId d = alias.der_value[pool.node(l).a];
+        std::vector<ExprId> roots;
+        leaves.collect(d, [](Op op) { return op == Op::Der; }, roots);
+        for (ExprId r : roots)
+          if (pool.node(r).a != AliasResult::kNoDerivative) keep[pool.node(r).a] = true;
+      }
+    }
+  }
+  const ExplicitResult ex = eliminate_explicit(pool, alias.residuals, is_active, der_model, keep);
+  out.stats.explicit_eliminated = ex.count;
+  for (std::uint32_t v = 0; v < sys.vars.size(); ++v)
+    if (ex.eliminated[v])
+      out.aliases.push_back(sys.vars[v].name + " = " +
+                            shorten(pool.to_string(ex.value[v], model_leaf_name)));
+  std::vector<std::size_t> eq_source;  // index into sys.eqs
+  std::vector<ExprId> eq_residual;
+  for (std::size_t r = 0; r < alias.kept.size(); ++r)
+    if (!ex.removed[r]) {
+      eq_source.push_back(alias.kept[r]);
+      eq_residual.push_back(ex.residuals[r]);
+    }
+  active.clear();
+  std::fill(ext0.begin(), ext0.end(), -1);
+  for (std::uint32_t v = 0; v < sys.vars.size(); ++v)
+    if (is_active[v] && !ex.eliminated[v]) {
+      ext0[v] = static_cast<std::int64_t>(active.size());
+      active.push_back(v);
+    }
+  differentiated.assign(active.size(), false);
+  for (ExprId r : eq_residual) {
+    std::vector<ExprId> ls;
+    leaves.collect(r, [](Op op) { return op == Op::Der; }, ls);
+    for (ExprId l : ls) {
+      const std::int64_t c = ext0[pool.node(l).a];
+      if (c < 0) throw std::logic_error("analyse: eliminated unknown still differentiated");
+      differentiated[static_cast<std::size_t>(c)] = true;
+    }
+  }
+
+  Substitution through_aliases(pool, [&](ExprId leaf) {
+    const Node& n = pool.node(leaf);
+    if (n.op == Op::Var) return alias.value[n.a];
+    if (n.op == Op::Der) return alias.der_value[n.a];
+    return leaf;
+  });
+  // An explicit unknown's derivative is not an unknown of the system (it never was
+  // differentiated): an output asking for it is reported below.
+  Substitution through_explicit(pool, [&](ExprId leaf) {
+    const Node& n = pool.node(leaf);
+    if (n.a == AliasResult::kNoDerivative) return leaf;
+    if (n.op == Op::Var) return ex.value[n.a];
+    if (n.op == Op::Der && ex.eliminated[n.a]) return pool.der(AliasResult::kNoDerivative);
+    return leaf;
+  });
+
+  // Derivatives that outputs or IPC sends ask for, of unknowns the equations do not
+  // differentiate (an algebraic unknown, or one whose der() left with an explicit
+  // definition): each gets an unknown w = der(v) of its own, so index reduction
+  // differentiates whatever determines v and der(v) becomes available.
+  struct Row {
+    ExprId ext_residual = 0;
+    std::string origin;
+    SourceLoc where;
+    std::int64_t model_equation = -1;
+  };
+  std::vector<Row> rows;
+  for (std::size_t r = 0; r < eq_source.size(); ++r)
+    rows.push_back({0, sys.eqs[eq_source[r]].origin, sys.eqs[eq_source[r]].where,
+                    static_cast<std::int64_t>(eq_source[r])});
+  std::vector<Variable> cols;
+  std::vector<std::int64_t> col_model;
+  for (std::uint32_t v : active) {
+    cols.push_back(alias.vars[v]);
+    col_model.push_back(v);
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> requested;  // (column of v, column of w)
+  auto request_derivatives = [&](ExprId value, const SourceLoc& where) {
+    std::vector<ExprId> ls;
+    leaves.collect(through_explicit.apply(through_aliases.apply(value)),
+                   [](Op op) { return op == Op::Der; }, ls);
+    for (ExprId l : ls) {
+      const std::uint32_t v = pool.node(l).a;
+      if (v == AliasResult::kNoDerivative || ext0[v] < 0) continue;
+      const auto c = static_cast<std::size_t>(ext0[v]);
+      if (differentiated[c]) continue;
+      differentiated[c] = true;
+      Variable w;
+      w.name = "der(" + cols[c].name + ")";
+      w.where = where;
+      requested.push_back({c, cols.size()});
+      cols.push_back(w);
+      col_model.push_back(-1);
+      rows.push_back({0, "derivative of " + cols[c].name + " for the outputs", where, -1});
+    }
+  };
+  for (const Output& o : sys.outputs) request_derivatives(o.value, o.where);
+  if (sys.ipc)
+    for (const auto& s : sys.ipc->sends) request_derivatives(s.value, sys.ipc->where);
+  differentiated.resize(cols.size(), false);
+
   // 3. Extended numbering and Pantelides.
   std::vector<ExtUnknown> ext;
-  for (std::size_t c = 0; c < active.size(); ++c)
+  for (std::size_t c = 0; c < cols.size(); ++c)
     ext.push_back({static_cast<std::uint32_t>(c), 0, -1});
-  for (std::size_t c = 0; c < active.size(); ++c)
+  for (std::size_t c = 0; c < cols.size(); ++c)
     if (differentiated[c]) {
       ext[c].derivative = static_cast<std::int64_t>(ext.size());
       ext.push_back({static_cast<std::uint32_t>(c), 1, -1});
@@ -143,22 +263,25 @@ IndexOneDae analyse(const System& sys) {
     return leaf;
   });
   std::vector<ExprId> ext_eqs;
-  for (ExprId r : alias.residuals) ext_eqs.push_back(to_ext.apply(r));
+  for (ExprId r : eq_residual) ext_eqs.push_back(to_ext.apply(r));
+  for (const auto& [c, w] : requested)
+    ext_eqs.push_back(pool.sub(pool.var(static_cast<std::uint32_t>(w)),
+                               pool.var(static_cast<std::uint32_t>(ext[c].derivative))));
   IndexReduction red = pantelides(pool, std::move(ext_eqs), std::move(ext));
   out.stats.differentiated = red.differentiations;
 
   // 4. Slots: order 0 of every unknown first (model order), then derivative slots.
-  std::vector<std::uint32_t> max_order(active.size(), 0);
+  std::vector<std::uint32_t> max_order(cols.size(), 0);
   for (const ExtUnknown& u : red.unknowns)
     max_order[u.base] = std::max(max_order[u.base], u.order);
   // slot_of[base][order] for order < max(max_order, 1)
-  std::vector<std::vector<std::uint32_t>> slot_of(active.size());
-  for (std::size_t c = 0; c < active.size(); ++c) {
-    const Variable& v = alias.vars[active[c]];
+  std::vector<std::vector<std::uint32_t>> slot_of(cols.size());
+  for (std::size_t c = 0; c < cols.size(); ++c) {
+    const Variable& v = cols[c];
     DaeUnknown u;
     u.name = v.name;
     u.unit = v.unit;
-    u.model_var = active[c];
+    u.model_var = col_model[c] >= 0 ? static_cast<std::uint32_t>(col_model[c]) : DaeUnknown::kNoModelVar;
     u.differential = max_order[c] > 0;
     u.start = v.start;
     u.start_fixed = v.start_fixed;
@@ -166,7 +289,7 @@ IndexOneDae analyse(const System& sys) {
     slot_of[c].push_back(static_cast<std::uint32_t>(out.unknowns.size()));
     out.unknowns.push_back(u);
   }
-  for (std::size_t c = 0; c < active.size(); ++c)
+  for (std::size_t c = 0; c < cols.size(); ++c)
     for (std::uint32_t k = 1; k < max_order[c]; ++k) {
       DaeUnknown u = out.unknowns[slot_of[c][0]];
       u.name = derivative_name(u.name, k);
@@ -192,8 +315,8 @@ IndexOneDae analyse(const System& sys) {
   });
 
   // Kept equations (the highest derivative of each) and constraints (the lower forms).
-  for (std::size_t r = 0; r < alias.kept.size(); ++r) {
-    const Equation& src = sys.eqs[alias.kept[r]];
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const Row& src = rows[r];
     std::size_t e = r;
     for (;;) {
       const ExtEquation& x = red.equations[e];
@@ -201,7 +324,7 @@ IndexOneDae analyse(const System& sys) {
       d.residual = ext_to_slots.apply(x.residual);
       d.origin = differentiated_origin(src.origin, x.order);
       d.where = src.where;
-      d.model_equation = static_cast<std::int64_t>(alias.kept[r]);
+      d.model_equation = src.model_equation;
       d.order = x.order;
       out.stats.max_differentiations = std::max<std::size_t>(out.stats.max_differentiations, x.order);
       if (x.derivative < 0) {
@@ -212,7 +335,7 @@ IndexOneDae analyse(const System& sys) {
       e = static_cast<std::size_t>(x.derivative);
     }
   }
-  for (std::size_t c = 0; c < active.size(); ++c)
+  for (std::size_t c = 0; c < cols.size(); ++c)
     for (std::uint32_t k = 1; k < max_order[c]; ++k) {
       DaeEquation d;
       d.residual = pool.sub(pool.der(slot_of[c][k - 1]), pool.var(slot_of[c][k]));
@@ -235,15 +358,9 @@ IndexOneDae analyse(const System& sys) {
     }
     return leaf;
   });
-  Substitution through_aliases(pool, [&](ExprId leaf) {
-    const Node& n = pool.node(leaf);
-    if (n.op == Op::Var) return alias.value[n.a];
-    if (n.op == Op::Der) return alias.der_value[n.a];
-    return leaf;
-  });
   const ExprId no_derivative = pool.der(AliasResult::kNoDerivative);
   auto to_slots = [&](ExprId e, const SourceLoc& where, const std::string& what) {
-    const ExprId r = model_to_slots.apply(through_aliases.apply(e));
+    const ExprId r = model_to_slots.apply(through_explicit.apply(through_aliases.apply(e)));
     std::vector<ExprId> ls;
     leaves.collect(r, [](Op op) { return op == Op::Der; }, ls);
     if (std::find(ls.begin(), ls.end(), no_derivative) != ls.end())

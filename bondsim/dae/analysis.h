@@ -2,7 +2,8 @@
 // From the front end's System to the index-1 DAE that IDA integrates:
 //   1. alias elimination (alias.h),
 //   2. structural check by bipartite matching (structure.h): a singular model is a
-//      ModelError that names its equations,
+//      ModelError that names its equations; then explicit algebraic unknowns are
+//      substituted by their defining equations (explicit.h),
 //   3. index reduction by Pantelides' algorithm (pantelides.h) with symbolic total
 //      derivatives (derivative.h),
 //   4. the first-order form: every derivative order below the highest becomes an IDA
@@ -26,7 +27,9 @@ namespace bondsim::dae {
 struct DaeUnknown {
   std::string name;        // the model's name; derivative slots are named der(name)
   std::string unit;
-  std::uint32_t model_var = 0;  // index into System::vars
+  static constexpr std::uint32_t kNoModelVar = 0xffffffffu;
+  std::uint32_t model_var = 0;  // index into System::vars (kNoModelVar: added by the
+                                // analysis for a derivative an output asks for)
   std::uint32_t order = 0;      // which time derivative of that unknown this slot holds
   bool differential = false;    // its time derivative appears (IDA id 1)
   double start = 0.0;
@@ -45,6 +48,7 @@ struct DaeEquation {
 struct AnalysisStats {
   std::size_t model_unknowns = 0, model_equations = 0;
   std::size_t aliases = 0;            // unknowns removed with their alias equations
+  std::size_t explicit_eliminated = 0;  // algebraic unknowns substituted by their definition
   std::size_t differentiated = 0;     // equations created by index reduction
   std::size_t chain_equations = 0;
   std::size_t max_differentiations = 0;  // most times one equation was differentiated
@@ -63,6 +67,7 @@ struct IndexOneDae {
   std::vector<std::string> parameters;
   std::vector<std::string> warnings;
   std::vector<std::string> aliases;      // "name = value" for each eliminated unknown
+                                         // (aliases first, then explicit ones)
   AnalysisStats stats;
 
   // Names for printing expressions over slot leaves.

@@ -5,6 +5,7 @@ add_executable(test_dae
   test_tape.cpp
   test_jacobian.cpp
   test_alias.cpp
+  test_explicit.cpp
   test_matching.cpp
   test_structure.cpp
   test_pantelides.cpp

@@ -33,10 +33,12 @@ TEST(Analysis, MassSpringDamperBondGraphShrinksToItsTwoStates) {
   b.output("F_spring_N", eC);
   b.output("a_mps2", b.div(b.der(p), b.c(2.0)));
   const IndexOneDae d = analyse(b.take());
-  // Se.e = 1.5; I.f, C.f, R.f = Se.f; I.e = der(p); Se.f = der(q) (C's flow equation).
+  // Aliases: Se.e = 1.5; I.f, C.f, R.f = Se.f; I.e = der(p); Se.f = der(q).  Then the
+  // explicit ones: C.e = q / 0.25, R.e = 0.3 der(q).  Left: p and q, two equations.
   EXPECT_EQ(d.stats.aliases, 6u);
-  ASSERT_EQ(d.unknowns.size(), 4u);  // p, q, C.e, R.e
-  EXPECT_EQ(d.equations.size(), 4u);
+  EXPECT_EQ(d.stats.explicit_eliminated, 2u);
+  ASSERT_EQ(d.unknowns.size(), 2u);
+  EXPECT_EQ(d.equations.size(), 2u);
   EXPECT_EQ(d.constraints.size(), 0u);
   std::size_t states = 0;
   for (const auto& u : d.unknowns) states += u.differential ? 1 : 0;
@@ -45,7 +47,7 @@ TEST(Analysis, MassSpringDamperBondGraphShrinksToItsTwoStates) {
   const CompiledDae m(d);
   // On a consistent point: p = 0.4 (v = 0.2), q = 0.1 (F = 0.4), R.e = 0.06.
   // der(q) = v = 0.2; der(p) = 1.5 - 0.4 - 0.06 = 1.04.
-  std::vector<double> y(4), yp(4, 0.0);
+  std::vector<double> y(2), yp(2, 0.0);
   auto slot = [&](const std::string& name) {
     for (std::size_t i = 0; i < d.unknowns.size(); ++i)
       if (d.unknowns[i].name == name) return i;
@@ -54,13 +56,11 @@ TEST(Analysis, MassSpringDamperBondGraphShrinksToItsTwoStates) {
   };
   y[slot("I.p")] = 0.4;
   y[slot("C.q")] = 0.1;
-  y[slot("C.e")] = 0.4;
-  y[slot("R.e")] = 0.06;
   yp[slot("I.p")] = 1.04;
   yp[slot("C.q")] = 0.2;
   std::vector<double> rws = m.residual().workspace();
   m.residual().run({0.0, y.data(), yp.data(), nullptr, nullptr}, rws.data());
-  for (std::size_t i = 0; i < 4; ++i)
+  for (std::size_t i = 0; i < 2; ++i)
     EXPECT_NEAR(rws[m.residual().root_slots()[i]], 0.0, 1e-15) << d.equations[i].origin;
   std::vector<double> ows = m.outputs().workspace();
   m.outputs().run({0.0, y.data(), yp.data(), nullptr, nullptr}, ows.data());

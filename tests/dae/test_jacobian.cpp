@@ -23,7 +23,9 @@ System nonlinear_dae() {
   b.eq(b.der(x0), b.mul(b.fn(Op::Sin, x1), x2));
   b.eq(b.mul(b.add(b.c(2.0), b.fn(Op::Cos, x0)), b.der(x1)),
        b.sub(b.mul(x0, x0), b.fn(Op::Exp, b.neg(x3))));
-  b.eq(x2, b.div(b.fn(Op::Tanh, b.add(x0, x4)), b.add(b.c(1.0), b.mul(x1, x1))));
+  // x2 given implicitly (it appears twice), so explicit elimination keeps it.
+  b.eq(b.add(x2, b.mul(b.c(0.1), b.fn(Op::Sin, x2))),
+       b.div(b.fn(Op::Tanh, b.add(x0, x4)), b.add(b.c(1.0), b.mul(x1, x1))));
   b.eq(b.add(b.mul(x3, b.mul(x3, x3)), x3), b.add(b.t(), b.mul(x4, b.der(x0))));
   b.eq(b.der(x4), b.select(b.bin(Op::Gt, x0, b.c(0.0)), b.mul(b.c(-2.0), b.mul(x4, x2)),
                            b.fn(Op::Sqrt, b.add(b.c(1.0), b.mul(x1, x1)))));

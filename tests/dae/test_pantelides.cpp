@@ -72,14 +72,25 @@ TEST(Pantelides, InertiaDrivenByFlowSource) {
   b.eq(eI, b.der(p), "I (momentum)");
   b.eq(fI, b.div(p, b.c(2.0)), "I (velocity)");
   b.eq(eR, b.mul(b.c(0.5), fR), "R");
+  b.output("e_N", es);  // the source's effort needs der(p)
   const IndexOneDae d = analyse(b.take());
-  EXPECT_EQ(d.stats.aliases, 3u);           // I.f, R.f, I.e
-  EXPECT_EQ(d.stats.differentiated, 2u);    // the source and I's velocity relation
+  EXPECT_EQ(d.stats.aliases, 3u);              // I.f, R.f, I.e
+  EXPECT_EQ(d.stats.explicit_eliminated, 3u);  // Sf.f = sin t, R.e = 0.5 Sf.f, Sf.e = der(p) + R.e
+  // Left: sin t = p / 2, and der(p) = w for the output.  The constraint is
+  // differentiated once, so p is integrated and w is its derivative.
+  EXPECT_EQ(d.stats.differentiated, 1u);
   EXPECT_EQ(d.stats.max_differentiations, 1u);
-  EXPECT_EQ(d.constraints.size(), 2u);
-  EXPECT_EQ(d.unknowns.size(), 4u);         // p, Sf.f, Sf.e, R.e
-  EXPECT_EQ(count_differential(d), 2u);     // p and Sf.f
+  ASSERT_EQ(d.constraints.size(), 1u);
+  ASSERT_EQ(d.unknowns.size(), 2u);            // p and der(p)
+  EXPECT_EQ(d.unknowns[1].name, "der(I.p)");
+  EXPECT_EQ(count_differential(d), 1u);
   EXPECT_EQ(d.stats.chain_equations, 0u);
+  // The output is e = der(p) + 0.5 f with f = sin t: at t = 0.3 on the solution
+  // (p = 2 sin t, der(p) = 2 cos t) it is 2 cos(0.3) + 0.5 sin(0.3).
+  const double t = 0.3;
+  const double y[2] = {2 * std::sin(t), 2 * std::cos(t)}, yp[2] = {2 * std::cos(t), 0.0};
+  EXPECT_NEAR(evaluate(d.pool, d.outputs[0].value, t, y, yp, nullptr),
+              2 * std::cos(t) + 0.5 * std::sin(t), 1e-15);
 }
 
 TEST(Pantelides, IndexOneSystemIsLeftAlone) {
