@@ -64,26 +64,27 @@ Welcome read_welcome(WireReader& r) {
   return m;
 }
 
-State read_state(WireReader& r, std::uint64_t seq, double t) {
-  State m{seq, t, {}};
+// Into an existing object, so a caller that decodes one STATE or PROBE after the other
+// reuses its storage.
+void read_state(WireReader& r, std::uint64_t seq, double t, State& m) {
+  m.seq = seq;
+  m.t = t;
   const std::uint32_t n = r.count("value count", 8);
-  m.values.reserve(n);
-  for (std::uint32_t i = 0; i < n; ++i) m.values.push_back(r.f64("joint value"));
-  return m;
+  m.values.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) m.values[i] = r.f64("joint value");
 }
 
-ProbeReply read_probe(WireReader& r, std::uint64_t seq, double t) {
-  ProbeReply m{seq, t, {}};
+void read_probe(WireReader& r, std::uint64_t seq, double t, ProbeReply& m) {
+  m.seq = seq;
+  m.t = t;
   const std::uint32_t n = r.count("point count", 24);
-  m.points.reserve(n);
+  m.points.resize(n);
   for (std::uint32_t i = 0; i < n; ++i) {
-    Point3 p;
+    Point3& p = m.points[i];
     p.x = r.f64("probe x");
     p.y = r.f64("probe y");
     p.z = r.f64("probe z");
-    m.points.push_back(p);
   }
-  return m;
 }
 
 }  // namespace
@@ -137,7 +138,7 @@ void FrameDecoder::check_header_prefix() const {
   }
 }
 
-std::optional<Message> FrameDecoder::next() {
+std::optional<MessageType> FrameDecoder::next_type() {
   if (buffered() == 0) return std::nullopt;
   check_header_prefix();
   if (buffered() < kHeaderSize) return std::nullopt;
@@ -147,34 +148,72 @@ std::optional<Message> FrameDecoder::next() {
 
   const auto type = static_cast<MessageType>(le16(h + kTypeAt));
   const std::uint64_t seq = le64(h + kSeqAt);
-  const double t = std::bit_cast<double>(le64(h + kTimeAt));
-  const std::string_view frame = type_name(type);
   // Fields a type does not use must be zero, so every frame has one meaning and one
   // encoding, and garbage that happens to pass the header checks is still caught.
   const bool timed = type == MessageType::State || type == MessageType::Probe;
   const bool sequenced = timed || type == MessageType::Bye || type == MessageType::Error;
   if (!sequenced && seq != 0) {
-    throw_malformed(consumed_ + kSeqAt, std::string(frame) + " with sequence number " + std::to_string(seq), "0");
+    throw_malformed(consumed_ + kSeqAt, std::string(type_name(type)) + " with sequence number " + std::to_string(seq),
+                    "0");
   }
   if (!timed && le64(h + kTimeAt) != 0) {
-    throw_malformed(consumed_ + kTimeAt, std::string(frame) + " with a time field of " + std::to_string(t),
+    throw_malformed(consumed_ + kTimeAt,
+                    std::string(type_name(type)) + " with a time field of " +
+                        std::to_string(std::bit_cast<double>(le64(h + kTimeAt))),
                     "0 (only STATE and PROBE carry a time)");
   }
-  WireReader r({h + kHeaderSize, length}, consumed_ + kHeaderSize, frame);
-  Message m;
-  switch (type) {
-    case MessageType::Hello: m = read_hello(r); break;
-    case MessageType::Welcome: m = read_welcome(r); break;
-    case MessageType::Reject: m = Reject{r.str("reason")}; break;
-    case MessageType::State: m = read_state(r, seq, t); break;
-    case MessageType::Probe: m = read_probe(r, seq, t); break;
-    case MessageType::Bye: m = Bye{seq}; break;
-    case MessageType::Error: m = ErrorReport{seq, r.str("text")}; break;
-  }
+  return type;
+}
+
+template <class Parse>
+void FrameDecoder::parse_payload(Parse parse) {
+  const std::uint8_t* h = buf_.data() + start_;
+  const std::uint32_t length = le32(h + kLengthAt);
+  const auto type = static_cast<MessageType>(le16(h + kTypeAt));
+  WireReader r({h + kHeaderSize, length}, consumed_ + kHeaderSize, type_name(type));
+  parse(r, type, le64(h + kSeqAt), std::bit_cast<double>(le64(h + kTimeAt)));
   r.expect_end();
   start_ += kHeaderSize + length;
   consumed_ += kHeaderSize + length;
+}
+
+std::optional<Message> FrameDecoder::next() {
+  if (!next_type()) return std::nullopt;
+  Message m;
+  parse_payload([&](WireReader& r, MessageType type, std::uint64_t seq, double t) {
+    switch (type) {
+      case MessageType::Hello: m = read_hello(r); break;
+      case MessageType::Welcome: m = read_welcome(r); break;
+      case MessageType::Reject: m = Reject{r.str("reason")}; break;
+      case MessageType::State: {
+        State s;
+        read_state(r, seq, t, s);
+        m = std::move(s);
+        break;
+      }
+      case MessageType::Probe: {
+        ProbeReply p;
+        read_probe(r, seq, t, p);
+        m = std::move(p);
+        break;
+      }
+      case MessageType::Bye: m = Bye{seq}; break;
+      case MessageType::Error: m = ErrorReport{seq, r.str("text")}; break;
+    }
+  });
   return m;
+}
+
+bool FrameDecoder::next_into(State& into) {
+  if (next_type() != MessageType::State) return false;
+  parse_payload([&](WireReader& r, MessageType, std::uint64_t seq, double t) { read_state(r, seq, t, into); });
+  return true;
+}
+
+bool FrameDecoder::next_into(ProbeReply& into) {
+  if (next_type() != MessageType::Probe) return false;
+  parse_payload([&](WireReader& r, MessageType, std::uint64_t seq, double t) { read_probe(r, seq, t, into); });
+  return true;
 }
 
 std::string FrameDecoder::partial_description() const {

@@ -23,6 +23,12 @@ class FrameDecoder {
   void feed(std::span<const std::uint8_t> bytes);
   // The next complete message, or nullopt if more bytes are needed.  Throws Error(Malformed).
   std::optional<Message> next();
+  // The type of the next message if it is complete (its header checked), else nullopt.
+  std::optional<MessageType> next_type();
+  // Hot paths: if the next complete message is a STATE (a PROBE), decodes it into
+  // `into`, reusing its storage, and returns true; otherwise leaves it for next().
+  bool next_into(State& into);
+  bool next_into(ProbeReply& into);
 
   // Bytes of an incomplete frame held back; non-zero at end of stream means truncation.
   std::size_t buffered() const { return buf_.size() - start_; }
@@ -33,6 +39,8 @@ class FrameDecoder {
 
  private:
   void check_header_prefix() const;  // throws on the first bad header field present
+  template <class Parse>
+  void parse_payload(Parse parse);   // of the complete frame next_type() has checked
   std::vector<std::uint8_t> buf_;
   std::size_t start_ = 0;
   std::uint64_t consumed_ = 0;

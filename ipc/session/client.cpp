@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <deque>
+#include <optional>
 #include <utility>
 
 #include "ipc/fifo/fifo_connect.h"
@@ -44,6 +45,7 @@ struct Client::Impl {
   bool closed = false;             // bye() done
   std::unique_ptr<Error> failure;  // the error that ended the session
   std::vector<std::uint8_t> frame; // reused for every STATE
+  ProbeReply scratch;              // PROBEs are decoded here
 
   // Remembers the error, so later calls repeat it, and throws it.
   [[noreturn]] void fail(Error::Kind kind, const std::string& text) {
@@ -68,22 +70,7 @@ struct Client::Impl {
 
   void take(Message&& m) {
     if (auto* p = std::get_if<ProbeReply>(&m)) {
-      const auto it = std::find_if(pending.begin(), pending.end(), [&](const Sent& s) { return s.seq == p->seq; });
-      if (it == pending.end()) {
-        protocol_violation("a PROBE for " + at_text(p->seq, p->t) + ", which awaits no answer",
-                           "a PROBE for a STATE in flight");
-      }
-      // Bit-for-bit: the reply must carry the very time stamp that was sent.
-      if (std::memcmp(&it->t, &p->t, sizeof(double)) != 0) {
-        protocol_violation("the PROBE for seq " + std::to_string(p->seq) + " stamped t = " + std::to_string(p->t),
-                           "the STATE's t = " + std::to_string(it->t));
-      }
-      if (p->points.size() != welcome.probes.size()) {
-        protocol_violation("a PROBE with " + std::to_string(p->points.size()) + " points",
-                           std::to_string(welcome.probes.size()) + " (one per probe of the WELCOME)");
-      }
-      pending.erase(it);
-      ready.push_back(std::move(*p));
+      accept_probe(std::move(*p));
       return;
     }
     if (auto* e = std::get_if<ErrorReport>(&m)) fail(Error::Kind::PeerError, conn->peer() + " reported: " + e->text);
@@ -94,13 +81,33 @@ struct Client::Impl {
     protocol_violation("an unexpected " + std::string(type_name(type_of(m))) + " during the session", "PROBE");
   }
 
+  // A PROBE must answer a STATE in flight, with its time stamp and WELCOME's point count.
+  void accept_probe(ProbeReply&& p) {
+    const auto it = std::find_if(pending.begin(), pending.end(), [&](const Sent& s) { return s.seq == p.seq; });
+    if (it == pending.end()) {
+      protocol_violation("a PROBE for " + at_text(p.seq, p.t) + ", which awaits no answer",
+                         "a PROBE for a STATE in flight");
+    }
+    // Bit-for-bit: the reply must carry the very time stamp that was sent.
+    if (std::memcmp(&it->t, &p.t, sizeof(double)) != 0) {
+      protocol_violation("the PROBE for seq " + std::to_string(p.seq) + " stamped t = " + std::to_string(p.t),
+                         "the STATE's t = " + std::to_string(it->t));
+    }
+    if (p.points.size() != welcome.probes.size()) {
+      protocol_violation("a PROBE with " + std::to_string(p.points.size()) + " points",
+                         std::to_string(welcome.probes.size()) + " (one per probe of the WELCOME)");
+    }
+    pending.erase(it);
+    ready.push_back(std::move(p));
+  }
+
   // Waits for one message and takes it, while awaiting the PROBE of STATE `seq` at `t`
   // (the text of an error names it; it is only formatted then: formatting a double
   // costs more than a whole exchange on one core).
   void receive_one(std::uint64_t seq, double t) {
-    Message m;
+    std::optional<Message> other;
     try {
-      m = conn->receive(deadline_after(options.reply_timeout));
+      other = conn->receive_into(scratch, deadline_after(options.reply_timeout));
     } catch (const Error& e) {
       const std::string what = "the PROBE of STATE " + at_text(seq, t);
       if (e.kind() == Error::Kind::Timeout) {
@@ -113,7 +120,11 @@ struct Client::Impl {
       }
       fail(e.kind(), e.what());
     }
-    take(std::move(m));
+    if (other) {
+      take(std::move(*other));
+    } else {
+      accept_probe(std::move(scratch));
+    }
   }
 
   void send_state(std::uint64_t seq, double t, std::span<const double> values) {

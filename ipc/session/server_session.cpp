@@ -35,15 +35,18 @@ class Session {
     s_.started = c_.received_anything();
     if (!ok) return s_;
     while (true) {
-      Message m;
+      std::optional<Message> other;
       try {
-        m = c_.receive(deadline_after(o_.idle_timeout));
+        other = c_.receive_into(state_, deadline_after(o_.idle_timeout));
       } catch (const Error& e) {
         return fail_on(e, "while waiting for the next STATE");
       }
-      if (auto* st = std::get_if<State>(&m)) {
-        if (!answer(*st)) return s_;
-      } else if (std::holds_alternative<Bye>(m)) {
+      if (!other) {
+        if (!answer(state_)) return s_;
+        continue;
+      }
+      const Message& m = *other;
+      if (std::holds_alternative<Bye>(m)) {
         try_send(c_, Bye{s_.last_seq});
         return end(SessionEnd::Bye, c_.peer() + " said BYE after " + std::to_string(s_.states) + " STATEs");
       } else if (auto* e = std::get_if<ErrorReport>(&m)) {
@@ -189,6 +192,7 @@ class Session {
   const std::function<void(const std::string&)>& report_;
   std::size_t signals_ = 0;
   std::vector<std::uint8_t> frame_;  // reused for every PROBE
+  State state_;                      // reused for every STATE
   SessionSummary s_;
 };
 

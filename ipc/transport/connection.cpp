@@ -66,6 +66,39 @@ void Connection::fail_read(const ByteStream::Result& r) {
   throw Error(Error::Kind::PeerLost, "cannot read from " + peer_ + ": " + r.error);
 }
 
+std::optional<MessageType> Connection::complete_type() {
+  try {
+    return decoder_.next_type();
+  } catch (const Error& e) {
+    throw Error(e.kind(), "from " + peer_ + ": " + e.what());
+  }
+}
+
+template <class T>
+std::optional<Message> Connection::receive_into_impl(T& into, Deadline deadline) {
+  while (true) {
+    if (complete_type()) {
+      try {
+        if (decoder_.next_into(into)) return std::nullopt;
+      } catch (const Error& e) {
+        throw Error(e.kind(), "from " + peer_ + ": " + e.what());
+      }
+      return decoded();
+    }
+    const ByteStream::Result r = stream_->read_some(in_, deadline);
+    if (r.status != ByteStream::Status::Ok) fail_read(r);
+    decoder_.feed(std::span(in_).first(r.bytes));
+  }
+}
+
+std::optional<Message> Connection::receive_into(State& into, Deadline deadline) {
+  return receive_into_impl(into, deadline);
+}
+
+std::optional<Message> Connection::receive_into(ProbeReply& into, Deadline deadline) {
+  return receive_into_impl(into, deadline);
+}
+
 Message Connection::receive(Deadline deadline) {
   while (true) {
     if (auto m = decoded()) return std::move(*m);

@@ -33,6 +33,11 @@ class Connection {
   Message receive(Deadline deadline);
   // A message if one is complete with what has arrived; never waits.
   std::optional<Message> poll();
+  // Hot paths of the lock-step exchange: waits like receive(); if the message is a
+  // STATE (a PROBE) it is decoded into `into`, reusing its storage, and nullopt is
+  // returned; any other message is returned as it is.
+  std::optional<Message> receive_into(State& into, Deadline deadline);
+  std::optional<Message> receive_into(ProbeReply& into, Deadline deadline);
 
   const std::string& peer() const { return peer_; }
   // False until the first byte arrived: a peer that connects and leaves without a word
@@ -41,6 +46,9 @@ class Connection {
 
  private:
   [[noreturn]] void fail_read(const ByteStream::Result& r);
+  template <class T>
+  std::optional<Message> receive_into_impl(T& into, Deadline deadline);
+  std::optional<MessageType> complete_type();
   std::optional<Message> decoded();
 
   std::unique_ptr<ByteStream> stream_;

@@ -114,3 +114,42 @@ TEST(ProtocolRoundTrip, HotPathStateEncodingIsTheSameBytes) {
 
 }  // namespace
 }  // namespace bondsim::ipc
+
+namespace bondsim::ipc {
+namespace {
+
+TEST(ProtocolRoundTrip, DecodingIntoReusedObjects) {
+  std::vector<std::uint8_t> stream;
+  encode(State{1, 0.001, {1.0, 2.0, 3.0}}, stream);
+  encode(State{2, 0.002, {4.0}}, stream);
+  encode(ProbeReply{2, 0.002, {{7.0, 8.0, 9.0}}}, stream);
+  encode(Bye{2}, stream);
+  FrameDecoder d;
+  d.feed(std::span(stream).first(10));
+  State s;
+  EXPECT_FALSE(d.next_into(s)) << "incomplete";
+  d.feed(std::span(stream).subspan(10));
+  ASSERT_TRUE(d.next_into(s));
+  EXPECT_EQ(s, (State{1, 0.001, {1.0, 2.0, 3.0}}));
+  ASSERT_TRUE(d.next_into(s));
+  EXPECT_EQ(s, (State{2, 0.002, {4.0}})) << "shorter values replace, not append";
+  EXPECT_FALSE(d.next_into(s)) << "a PROBE is not a STATE";
+  ProbeReply p;
+  ASSERT_TRUE(d.next_into(p));
+  EXPECT_EQ(p, (ProbeReply{2, 0.002, {{7.0, 8.0, 9.0}}}));
+  EXPECT_FALSE(d.next_into(p));
+  EXPECT_EQ(d.next(), Message(Bye{2}));
+  EXPECT_EQ(d.buffered(), 0u);
+}
+
+TEST(ProtocolRoundTrip, DecodingIntoChecksLikeNext) {
+  std::vector<std::uint8_t> b = encode(State{5, 0.1, {1.0, 2.0}});
+  b[kHeaderSize] = 3;  // count 3 in a payload with room for 2
+  FrameDecoder d;
+  d.feed(b);
+  State s;
+  EXPECT_THROW(d.next_into(s), Error);
+}
+
+}  // namespace
+}  // namespace bondsim::ipc
