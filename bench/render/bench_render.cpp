@@ -114,10 +114,10 @@ int main(int argc, char** argv) {
   double fps = 25.0;
   int width = 640, height = 480;
   int repeats = 5;
-  int encoder_threads = 1;
+  int encoder_threads = bv::FrameWriterOptions{}.threads;
   bool no_malloc_tuning = false;
   std::string out_dir = "bench-render-frames";
-  std::string export_dir, json_path, only;
+  std::string export_dir, json_path, only, mode_list;
   app.add_option("--script", script, "scene script");
   app.add_option("--parts", parts, "extra part folders");
   app.add_option("--frames", frame_total, "frames (default 625: 25 s at 25 fps)")->check(CLI::PositiveNumber);
@@ -131,6 +131,7 @@ int main(int argc, char** argv) {
   app.add_option("--export", export_dir, "write scene, poses and camera for vtk_baseline.py here");
   app.add_option("--json", json_path, "write the results as JSON here");
   app.add_option("--only", only, "run only modes whose name contains this");
+  app.add_option("--modes", mode_list, "run only these modes: exact names separated by ';'");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -183,6 +184,7 @@ int main(int argc, char** argv) {
     nlohmann::json results = nlohmann::json::array();
     for (const Mode& mode : modes) {
       if (!only.empty() && mode.name.find(only) == std::string::npos) continue;
+      if (!mode_list.empty() && (";" + mode_list + ";").find(";" + mode.name + ";") == std::string::npos) continue;
       std::vector<double> rates, cpu;
       for (int r = 0; r < repeats; ++r) {
         const Sample s = run_mode(scene, frames, camera, base, mode, out_dir, encoder_threads);

@@ -7,7 +7,8 @@
 #    scene, poses and camera for VTK;
 # 3. installs pip's vtk into a venv under build/ (once; never in CI) and runs VTK's
 #    off-screen OSMesa renderer on the exported scene, in the same run, as the baseline;
-# 4. prints the side-by-side table, then the llvmpipe thread and malloc-tuning variants.
+# 4. prints the side-by-side table, then the llvmpipe-thread and malloc-tuning variants
+#    (separate processes, interleaved: variants.py).
 # Set SKIP_VTK=1 to run without the baseline (no network needed).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
@@ -41,10 +42,5 @@ fi
 python3 "$root/bench/render/compare.py" "$work/bondsim.json" "$work/vtk.json"
 
 echo
-echo "== llvmpipe threads (LP_NUM_THREADS) and glibc malloc tuning, render only =="
-for threads in 0 1 2; do
-  echo "-- LP_NUM_THREADS=$threads"
-  LP_NUM_THREADS=$threads "$bench" --repeats "$repeats" --only "render, " --out-dir "$work/frames" 2>/dev/null | tail -n +4
-done
-echo "-- malloc tuning off (default threads)"
-"$bench" --repeats "$repeats" --only "render, " --no-malloc-tuning --out-dir "$work/frames" 2>/dev/null | tail -n +4
+echo "== process-wide settings: llvmpipe threads, glibc malloc tuning (interleaved runs, medians, frames/s) =="
+python3 "$root/bench/render/variants.py" "$bench" "$repeats" "$work/frames"

@@ -46,7 +46,7 @@ struct RenderCommandOptions {
   bool no_cull = false;
   bool per_pixel = false;
   int png_level = 1;
-  int encoder_threads = 1;
+  int encoder_threads = FrameWriterOptions{}.threads;
   int gl_threads = -1;  // -1: llvmpipe's default
 };
 
@@ -202,7 +202,7 @@ void add_render_command(CLI::App& app) {
   sub->add_flag("--per-pixel-lighting", o->per_pixel, "light per pixel (Phong) instead of per vertex: slower");
   sub->add_option("--png-level", o->png_level, "zlib level 0..9 (default 1: fast)")->check(CLI::Range(0, 9));
   CLI::Option* encoders = sub->add_option("--encoder-threads", o->encoder_threads,
-                                          "PNG encoder threads for --frames (default 1)")
+                                          "PNG encoder threads for --frames (default 2)")
                               ->check(CLI::Range(1, 64));
   sub->add_option("--gl-threads", o->gl_threads,
                   "llvmpipe rasteriser threads (sets LP_NUM_THREADS; default: llvmpipe's, one per core)")
