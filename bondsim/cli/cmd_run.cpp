@@ -25,6 +25,8 @@ struct RunArgs {
   bool stats = false;
   std::string linear = "auto";
   std::size_t sparse_threshold = solve::SolverOptions{}.sparse_threshold;
+  std::string error_test = "states";
+  std::string newton_rate = "step";
 };
 
 int run_command(const RunArgs& a) {
@@ -38,6 +40,8 @@ int run_command(const RunArgs& a) {
   opt.sparse_threshold = a.sparse_threshold;
   if (a.linear == "dense") opt.linear_solver = solve::LinearSolverKind::Dense;
   if (a.linear == "klu") opt.linear_solver = solve::LinearSolverKind::Sparse;
+  opt.suppress_algebraic = a.error_test == "states";
+  opt.fresh_newton_rate = a.newton_rate == "step";
 
   sinks::CsvSink csv(a.out);
   Progress progress;
@@ -83,6 +87,12 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"auto", "dense", "klu"}));
   sub->add_option("--sparse-threshold", a->sparse_threshold,
                   "with auto: use KLU from this many unknowns on");
+  sub->add_option("--error-test", a->error_test,
+                  "unknowns in IDA's local error test: states (algebraic ones suppressed) or all")
+      ->check(CLI::IsMember({"states", "all"}));
+  sub->add_option("--newton-rate", a->newton_rate,
+                  "Newton convergence rate: estimated in each step, or carried over as IDA does")
+      ->check(CLI::IsMember({"step", "ida"}));
   sub->callback([a, &exit_code] { exit_code = run_command(*a); });
 }
 

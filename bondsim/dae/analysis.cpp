@@ -210,11 +210,39 @@ IndexOneDae analyse(const System& sys) {
     std::string origin;
     SourceLoc where;
     std::int64_t model_equation = -1;
+    SourceLoc relation_where;
+  };
+  // The model equation (or substituted definition) that wrote a row's relations: the
+  // row itself if its own text has one, else the first definition substituted into it
+  // (transitively) that has one.
+  auto has_relation = [&](ExprId e) {
+    std::vector<ExprId> nodes;
+    leaves.nodes(e, nodes);
+    return std::any_of(nodes.begin(), nodes.end(), [&](ExprId x) { return is_relation(pool.node(x).op); });
+  };
+  auto relation_source = [&](std::size_t kept_row) -> SourceLoc {
+    std::vector<std::size_t> todo{kept_row};
+    std::vector<bool> seen(alias.kept.size(), false);
+    while (!todo.empty()) {
+      const std::size_t r = todo.front();
+      todo.erase(todo.begin());
+      if (seen[r]) continue;
+      seen[r] = true;
+      if (has_relation(alias.residuals[r])) return sys.eqs[alias.kept[r]].where;
+      std::vector<ExprId> ls;
+      leaves.collect(alias.residuals[r], [](Op op) { return op == Op::Var; }, ls);
+      for (ExprId l : ls) {
+        const std::int64_t d = ex.defined_by[pool.node(l).a];
+        if (d >= 0 && static_cast<std::size_t>(d) != r) todo.push_back(static_cast<std::size_t>(d));
+      }
+    }
+    return {};
   };
   std::vector<Row> rows;
-  for (std::size_t r = 0; r < eq_source.size(); ++r)
-    rows.push_back({0, sys.eqs[eq_source[r]].origin, sys.eqs[eq_source[r]].where,
-                    static_cast<std::int64_t>(eq_source[r])});
+  for (std::size_t r = 0; r < alias.kept.size(); ++r)
+    if (!ex.removed[r])
+      rows.push_back({0, sys.eqs[alias.kept[r]].origin, sys.eqs[alias.kept[r]].where,
+                      static_cast<std::int64_t>(alias.kept[r]), relation_source(r)});
   std::vector<Variable> cols;
   std::vector<std::int64_t> col_model;
   for (std::uint32_t v : active) {
@@ -238,7 +266,7 @@ IndexOneDae analyse(const System& sys) {
       requested.push_back({c, cols.size()});
       cols.push_back(w);
       col_model.push_back(-1);
-      rows.push_back({0, "derivative of " + cols[c].name + " for the outputs", where, -1});
+      rows.push_back({0, "derivative of " + cols[c].name + " for the outputs", where, -1, {}});
     }
   };
   for (const Output& o : sys.outputs) request_derivatives(o.value, o.where);
@@ -325,6 +353,7 @@ IndexOneDae analyse(const System& sys) {
       d.origin = differentiated_origin(src.origin, x.order);
       d.where = src.where;
       d.model_equation = src.model_equation;
+      d.relation_where = src.relation_where;
       d.order = x.order;
       out.stats.max_differentiations = std::max<std::size_t>(out.stats.max_differentiations, x.order);
       if (x.derivative < 0) {

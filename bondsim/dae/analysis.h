@@ -43,6 +43,9 @@ struct DaeEquation {
   SourceLoc where;
   std::int64_t model_equation = -1;  // index into System::eqs; -1 for derivative chains
   std::uint32_t order = 0;           // times differentiated by index reduction
+  // Where the model wrote the relations (if() conditions) this equation contains: its
+  // own location, or that of a substituted explicit definition that had them.
+  SourceLoc relation_where;
 };
 
 struct AnalysisStats {

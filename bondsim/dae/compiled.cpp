@@ -36,7 +36,7 @@ CompiledDae::CompiledDae(IndexOneDae dae) : dae_(std::move(dae)) {
       const Op op = pool.node(e).op;
       if (!is_relation(op) || modes_.count(e)) continue;
       modes_.emplace(e, static_cast<std::uint32_t>(relations_.size()));
-      relations_.push_back({e, op, eq.where});
+      relations_.push_back({e, op, eq.relation_where.file.empty() ? eq.where : eq.relation_where});
     }
   }
 

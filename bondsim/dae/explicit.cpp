@@ -57,6 +57,7 @@ ExplicitResult eliminate_explicit(ExprPool& pool, const std::vector<ExprId>& res
   ExplicitResult res;
   res.eliminated.assign(nv, false);
   res.removed.assign(ne, false);
+  res.defined_by.assign(nv, -1);
 
   LeafCollector leaves(pool);
   std::vector<std::vector<std::uint32_t>> unknowns(ne);  // distinct unknowns per equation
@@ -149,6 +150,7 @@ ExplicitResult eliminate_explicit(ExprPool& pool, const std::vector<ExprId>& res
     defined_order.push_back(best_x);
     res.removed[i] = true;
     res.eliminated[best_x] = true;
+    res.defined_by[best_x] = static_cast<std::int64_t>(i);
     ++res.count;
   }
 

@@ -26,6 +26,7 @@ struct ExplicitResult {
   std::vector<bool> eliminated;       // per unknown (the System's numbering)
   std::vector<ExprId> value;          // per unknown: what it equals (Var(v) if kept)
   std::vector<bool> removed;          // per equation (of the input list)
+  std::vector<std::int64_t> defined_by;  // per unknown: the equation that defined it, or -1
   std::vector<ExprId> residuals;      // every equation after substitution (removed ones too)
   std::size_t count = 0;
 };

@@ -82,11 +82,18 @@ Tape::Tape(const ExprPool& pool, std::span<const ExprId> roots, const ModeMap& m
     const Node& n = pool.node(e);
     constants_.push_back(n.op == Op::Const ? n.value : 0.0);
   }
+  std::unordered_map<ExprId, std::uint32_t> level;
+  level.reserve(order.size());
+  std::vector<std::pair<std::uint32_t, Instr>> staged;  // (level, instruction)
   for (ExprId e : order) {
     const Node& n = pool.node(e);
-    if (n.op == Op::Const) continue;
+    if (n.op == Op::Const) {
+      level.emplace(e, 0);
+      continue;
+    }
     Instr in{};
     in.dst = slot.at(e);
+    std::uint32_t lv = 0;
     if (auto m = modes.find(e); m != modes.end()) {
       in.code = Code::Mode;
       in.a = m->second;
@@ -97,56 +104,86 @@ Tape::Tape(const ExprPool& pool, std::span<const ExprId> roots, const ModeMap& m
       in.code = code_of(n.op);
       const int k = arity(n.op);
       in.a = slot.at(n.a);
-      if (k >= 2) in.b = slot.at(n.b);
-      if (k >= 3) in.c = slot.at(n.c);
+      lv = level.at(n.a);
+      if (k >= 2) {
+        in.b = slot.at(n.b);
+        lv = std::max(lv, level.at(n.b));
+      }
+      if (k >= 3) {
+        in.c = slot.at(n.c);
+        lv = std::max(lv, level.at(n.c));
+      }
+      ++lv;
     }
+    level.emplace(e, lv);
+    staged.emplace_back(lv, in);
+  }
+  // Operands are always on a lower level, so this order keeps every dependency.
+  std::stable_sort(staged.begin(), staged.end(), [](const auto& x, const auto& y) {
+    if (x.first != y.first) return x.first < y.first;
+    return x.second.code < y.second.code;
+  });
+  for (std::size_t i = 0; i < staged.size(); ++i) {
+    const Instr& in = staged[i].second;
+    if (i == 0 || staged[i - 1].first != staged[i].first || staged[i - 1].second.code != in.code)
+      blocks_.push_back({in.code, static_cast<std::uint32_t>(code_.size()), 0});
     code_.push_back(in);
+    blocks_.back().end = static_cast<std::uint32_t>(code_.size());
   }
   for (ExprId r : roots) roots_.push_back(slot.at(r));
 }
 
+// One loop per block; EACH(expr) runs expr for every instruction `in` of the block.
+#define EACH(expr)                                                      \
+  for (const Instr* in = first; in != last; ++in) s[in->dst] = (expr); \
+  break
+
 void Tape::run(const EvalPoint& at, double* s) const {
-  for (const Instr& in : code_) {
-    double& d = s[in.dst];
-    switch (in.code) {
-      case Code::Var: d = at.y[in.a]; break;
-      case Code::Der: d = at.yp[in.a]; break;
-      case Code::Input: d = at.u[in.a]; break;
-      case Code::Time: d = at.t; break;
-      case Code::Mode: d = at.modes[in.a]; break;
-      case Code::Add: d = s[in.a] + s[in.b]; break;
-      case Code::Sub: d = s[in.a] - s[in.b]; break;
-      case Code::Mul: d = s[in.a] * s[in.b]; break;
-      case Code::Div: d = s[in.a] / s[in.b]; break;
-      case Code::Pow: d = std::pow(s[in.a], s[in.b]); break;
-      case Code::Neg: d = -s[in.a]; break;
-      case Code::Sqrt: d = std::sqrt(s[in.a]); break;
-      case Code::Exp: d = std::exp(s[in.a]); break;
-      case Code::Log: d = std::log(s[in.a]); break;
-      case Code::Sin: d = std::sin(s[in.a]); break;
-      case Code::Cos: d = std::cos(s[in.a]); break;
-      case Code::Tan: d = std::tan(s[in.a]); break;
-      case Code::Asin: d = std::asin(s[in.a]); break;
-      case Code::Acos: d = std::acos(s[in.a]); break;
-      case Code::Atan: d = std::atan(s[in.a]); break;
-      case Code::Atan2: d = std::atan2(s[in.a], s[in.b]); break;
-      case Code::Sinh: d = std::sinh(s[in.a]); break;
-      case Code::Cosh: d = std::cosh(s[in.a]); break;
-      case Code::Tanh: d = std::tanh(s[in.a]); break;
-      case Code::Abs: d = std::fabs(s[in.a]); break;
-      case Code::Sign: d = s[in.a] > 0 ? 1.0 : (s[in.a] < 0 ? -1.0 : 0.0); break;
-      case Code::Min: d = std::fmin(s[in.a], s[in.b]); break;
-      case Code::Max: d = std::fmax(s[in.a], s[in.b]); break;
-      case Code::Lt: d = s[in.a] < s[in.b] ? 1.0 : 0.0; break;
-      case Code::Le: d = s[in.a] <= s[in.b] ? 1.0 : 0.0; break;
-      case Code::Gt: d = s[in.a] > s[in.b] ? 1.0 : 0.0; break;
-      case Code::Ge: d = s[in.a] >= s[in.b] ? 1.0 : 0.0; break;
-      case Code::And: d = (s[in.a] != 0.0 && s[in.b] != 0.0) ? 1.0 : 0.0; break;
-      case Code::Or: d = (s[in.a] != 0.0 || s[in.b] != 0.0) ? 1.0 : 0.0; break;
-      case Code::Not: d = s[in.a] == 0.0 ? 1.0 : 0.0; break;
-      case Code::Select: d = s[in.a] != 0.0 ? s[in.b] : s[in.c]; break;
+  const Instr* base = code_.data();
+  for (const Block& blk : blocks_) {
+    const Instr* first = base + blk.begin;
+    const Instr* last = base + blk.end;
+    switch (blk.code) {
+      case Code::Var: EACH(at.y[in->a]);
+      case Code::Der: EACH(at.yp[in->a]);
+      case Code::Input: EACH(at.u[in->a]);
+      case Code::Time: EACH(at.t);
+      case Code::Mode: EACH(at.modes[in->a]);
+      case Code::Add: EACH(s[in->a] + s[in->b]);
+      case Code::Sub: EACH(s[in->a] - s[in->b]);
+      case Code::Mul: EACH(s[in->a] * s[in->b]);
+      case Code::Div: EACH(s[in->a] / s[in->b]);
+      case Code::Pow: EACH(std::pow(s[in->a], s[in->b]));
+      case Code::Neg: EACH(-s[in->a]);
+      case Code::Sqrt: EACH(std::sqrt(s[in->a]));
+      case Code::Exp: EACH(std::exp(s[in->a]));
+      case Code::Log: EACH(std::log(s[in->a]));
+      case Code::Sin: EACH(std::sin(s[in->a]));
+      case Code::Cos: EACH(std::cos(s[in->a]));
+      case Code::Tan: EACH(std::tan(s[in->a]));
+      case Code::Asin: EACH(std::asin(s[in->a]));
+      case Code::Acos: EACH(std::acos(s[in->a]));
+      case Code::Atan: EACH(std::atan(s[in->a]));
+      case Code::Atan2: EACH(std::atan2(s[in->a], s[in->b]));
+      case Code::Sinh: EACH(std::sinh(s[in->a]));
+      case Code::Cosh: EACH(std::cosh(s[in->a]));
+      case Code::Tanh: EACH(std::tanh(s[in->a]));
+      case Code::Abs: EACH(std::fabs(s[in->a]));
+      case Code::Sign: EACH(s[in->a] > 0 ? 1.0 : (s[in->a] < 0 ? -1.0 : 0.0));
+      case Code::Min: EACH(std::fmin(s[in->a], s[in->b]));
+      case Code::Max: EACH(std::fmax(s[in->a], s[in->b]));
+      case Code::Lt: EACH(s[in->a] < s[in->b] ? 1.0 : 0.0);
+      case Code::Le: EACH(s[in->a] <= s[in->b] ? 1.0 : 0.0);
+      case Code::Gt: EACH(s[in->a] > s[in->b] ? 1.0 : 0.0);
+      case Code::Ge: EACH(s[in->a] >= s[in->b] ? 1.0 : 0.0);
+      case Code::And: EACH((s[in->a] != 0.0 && s[in->b] != 0.0) ? 1.0 : 0.0);
+      case Code::Or: EACH((s[in->a] != 0.0 || s[in->b] != 0.0) ? 1.0 : 0.0);
+      case Code::Not: EACH(s[in->a] == 0.0 ? 1.0 : 0.0);
+      case Code::Select: EACH(s[in->a] != 0.0 ? s[in->b] : s[in->c]);
     }
   }
 }
+
+#undef EACH
 
 }  // namespace bondsim::dae

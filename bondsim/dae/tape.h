@@ -1,8 +1,11 @@
 #pragma once
 // A compiled expression DAG: a linear list of instructions over a flat array of slots,
 // evaluated in one pass without recursion or allocation.  Hash-consing makes every
-// shared sub-expression one instruction, and the pool's append-only numbering (operands
-// are always older than their users) is already a topological order.
+// shared sub-expression one instruction.  Instructions are ordered by their level in
+// the DAG (leaves 0, an operation one above its deepest operand) and, within a level,
+// by operator, and run as blocks of one operator each: a tight loop per block instead
+// of a branch per instruction (the indirect branch of a per-instruction switch, badly
+// predicted, cost more than the arithmetic itself).
 //
 // Relations listed in `modes` are not computed: they load the solver's current truth
 // value for that relation (the event mode), so a residual stays smooth between events.
@@ -51,9 +54,15 @@ class Tape {
   const std::vector<std::uint32_t>& root_slots() const { return roots_; }
   std::size_t instructions() const { return code_.size(); }
   std::size_t slots() const { return constants_.size(); }
+  std::size_t blocks() const { return blocks_.size(); }
 
  private:
+  struct Block {
+    Code code;
+    std::uint32_t begin, end;  // range in code_
+  };
   std::vector<Instr> code_;
+  std::vector<Block> blocks_;
   std::vector<double> constants_;  // initial slot values: constants, zeros elsewhere
   std::vector<std::uint32_t> roots_;
 };

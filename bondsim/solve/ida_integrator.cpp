@@ -115,11 +115,13 @@ bool IdaIntegrator::restart(double t, double tout1) {
     // from step to step (a 4-link arm showed residuals of 0.1 in accepted steps and
     // drive torques off by 10%).  Same Newton, but each step's test starts afresh
     // (newton_converged).
-    nls_.reset(SUNNonlinSol_Newton(y_.get(), ctx_.get()));
-    if (!nls_) throw std::runtime_error("SUNDIALS: cannot create the Newton solver");
-    check(IDASetNonlinearSolver(mem, nls_.get()), "nonlinear solver");
-    if (SUNNonlinSolSetConvTestFn(nls_.get(), newton_test_cb, this) != SUN_NLS_SUCCESS)
-      throw std::runtime_error("IDA setup failed: Newton convergence test");
+    if (options_.fresh_newton_rate) {
+      nls_.reset(SUNNonlinSol_Newton(y_.get(), ctx_.get()));
+      if (!nls_) throw std::runtime_error("SUNDIALS: cannot create the Newton solver");
+      check(IDASetNonlinearSolver(mem, nls_.get()), "nonlinear solver");
+      if (SUNNonlinSolSetConvTestFn(nls_.get(), newton_test_cb, this) != SUN_NLS_SUCCESS)
+        throw std::runtime_error("IDA setup failed: Newton convergence test");
+    }
     check(IDASStolerances(mem, options_.rtol, options_.atol), "tolerances");
     check(IDASetLinearSolver(mem, ls_.get(), A_.get()), "linear solver");
     check(IDASetJacFn(mem, jacobian_cb), "Jacobian");

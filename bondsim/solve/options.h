@@ -24,6 +24,10 @@ struct SolverOptions {
   // Leave algebraic unknowns out of IDA's local error test.  They are determined by the
   // differential ones through index-1 equations, so their error follows the states'.
   bool suppress_algebraic = true;
+  // Newton convergence test: estimate the convergence rate within each step (true) or
+  // carry it over from earlier steps as IDA's default test does (false).  See
+  // ida_integrator.cpp, IdaIntegrator::newton_converged.
+  bool fresh_newton_rate = true;
   int max_event_iterations = 20;
   long max_steps_per_output = 200000;
   // Polled during the run (every residual evaluation): non-zero stops it cleanly.

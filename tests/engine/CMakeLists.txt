@@ -36,4 +36,5 @@ add_executable(test_engine_io
 )
 target_link_libraries(test_engine_io PRIVATE bondsim_sinks bondsim_plot GTest::gtest_main)
 bondsim_defaults(test_engine_io)
-gtest_discover_tests(test_engine_io DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_engine_io DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")

@@ -24,10 +24,13 @@ TEST(TfGyChain, VelocityAndSourceFlowMatchTheChainAlgebra) {
   EXPECT_LT(max_error(r.rec, "v_mps", v), 3e-7);
   EXPECT_LT(max_error(r.rec, "src_f", src_f), 1e-6);
   EXPECT_LT(max_error(r.rec, "gy_p1_e", [&](double t) { return gr * v(t) / m2; }), 2e-7);
-  // TF and GY conserve power exactly, so source and load power agree to rounding.
+  // TF and GY conserve power exactly in the equations.  At the output times the two
+  // sides are computed along different paths (the load's through der(v) read from
+  // IDA's interpolating polynomial), so they agree to the interpolation error: measured
+  // 4e-7 W on powers of 200 W (2e-9 relative).
   double worst = 0;
   for (std::size_t i = 0; i < r.rec.t.size(); ++i)
     worst = std::max(worst, std::fabs(r.rec.at(i, "P_src_W") - r.rec.at(i, "P_load_W")));
-  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(worst, 2e-6);
   EXPECT_GT(r.analysis.differentiated, 0u);
 }

@@ -70,14 +70,16 @@ TEST(IndexReduction, InertiaDrivenByAFlowSource) {
                                           (-m * A * w * std::sin(w * t) + r * A * std::cos(w * t))));
     worst_p = std::max(worst_p, std::fabs(run.rec.at(i, "p_Ns") - m * A * std::cos(w * t)));
   }
-  // p and f are integrated from their differentiated equations: their error is IDA's
-  // global error, measured 2.6e-8 at rtol 1e-9 over two periods; e is algebraic in them
-  // (8.8e-9).  The bounds keep a factor ~10 over the measured values; a wrong reduction
-  // or a wrong initial momentum would give errors of order 1.
+  // f = A cos(w t) is substituted, so p is integrated from the differentiated
+  // constraint A cos(w t) = p / m: its error is IDA's global error, measured 2.6e-8 at
+  // rtol 1e-9 over two periods.  e = der(p) + r f reads der(p) from IDA's interpolating
+  // polynomial at the output times (measured 3.2e-7 on an amplitude of 4.2).  The
+  // bounds keep a factor ~3-10 over the measured values; a wrong reduction or a wrong
+  // initial momentum would give errors of order 1.
   EXPECT_LT(worst_p, 3e-7);
-  EXPECT_LT(worst_e, 1e-7);
-  EXPECT_EQ(run.stats.constraints, 2u);
-  // The dropped constraints f = A cos(w t), f = p / m drift by the same global error.
+  EXPECT_LT(worst_e, 1e-6);
+  EXPECT_EQ(run.stats.constraints, 1u);
+  // The dropped constraint drifts by the same global error.
   EXPECT_LT(run.stats.constraint_drift, 2e-7);
 }
 
