@@ -1,3 +1,4 @@
 # bench/: benchmarks with reproducible commands (see README "Benchmarks").
 add_subdirectory(render)
 add_subdirectory(ipc)
+add_subdirectory(multibody)

@@ -1,0 +1,123 @@
+// Multibody benchmark: wall time and real-time factor of the paper's two models at
+// their own defaults (the IRB 1600: 25 s, output every 1 ms; the impact pendulum: 1 s,
+// 1 ms), with IDA's statistics; medians over repetitions, in one process, next to a
+// baseline measured the same way in the same run (a planar pendulum DAE, 25 s).  The
+// outputs are evaluated at every output time as in a real run but not written (the
+// CLI's CSV cost is measured by run.sh).
+//
+//   bondsim-multibody-bench [--reps N] [--root DIR]
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "bondsim/dae/analysis.h"
+#include "bondsim/dae/compiled.h"
+#include "bondsim/graph/builtins.h"
+#include "bondsim/graph/load_model.h"
+#include "bondsim/multibody/builtins.h"
+#include "bondsim/solve/simulator.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+class CountingSink : public bondsim::solve::Observer {
+ public:
+  void sample(const bondsim::solve::Sample& s) override {
+    ++rows;
+    if (!s.outputs.empty()) last = s.outputs[0];
+  }
+  long rows = 0;
+  double last = 0.0;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct Result {
+  std::string name;
+  double t_end = 0.0, load_s = 0.0, median_s = 0.0, min_s = 0.0;
+  std::size_t unknowns = 0;
+  bondsim::solve::RunStats stats;
+  bool ok = true;
+  std::string message;
+};
+
+Result bench(const std::string& name, const std::string& path, int reps) {
+  Result r;
+  r.name = name;
+  const auto l0 = Clock::now();
+  const auto loaded = bondsim::graph::load_model(path, {});
+  const bondsim::dae::CompiledDae model(bondsim::dae::analyse(loaded.system));
+  r.load_s = std::chrono::duration<double>(Clock::now() - l0).count();
+  r.unknowns = model.size();
+  const auto& d = model.dae().defaults;
+  bondsim::solve::SolverOptions opt;
+  opt.t_end = d.t_end.value_or(1.0);
+  opt.output_interval = d.output_interval.value_or(opt.t_end / 1000);
+  opt.rtol = d.rtol.value_or(1e-6);
+  opt.atol = d.atol.value_or(1e-8);
+  if (d.max_step) opt.max_step = d.max_step;
+  r.t_end = opt.t_end;
+  std::vector<double> times;
+  for (int k = 0; k < reps; ++k) {
+    bondsim::solve::Simulator sim(model, opt);
+    CountingSink sink;
+    sim.add_observer(sink);
+    const auto t0 = Clock::now();
+    const auto outcome = sim.run();
+    times.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+    if (outcome.end != bondsim::solve::RunEnd::Completed) {
+      r.ok = false;
+      r.message = outcome.message;
+      break;
+    }
+    r.stats = sim.stats();
+    std::fprintf(stderr, "\r%s: repetition %d/%d", name.c_str(), k + 1, reps);
+  }
+  std::fprintf(stderr, "\n");
+  r.median_s = median(times);
+  r.min_s = *std::min_element(times.begin(), times.end());
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"bondsim multibody benchmark (the paper's models at their own defaults)"};
+  int reps = 7;
+  std::string root = BONDSIM_SOURCE_DIR;
+  app.add_option("--reps", reps, "repetitions per model (median reported)")->check(CLI::PositiveNumber);
+  app.add_option("--root", root, "project root (models/ and bench/multibody/ below it)");
+  CLI11_PARSE(app, argc, argv);
+  bondsim::multibody::register_multibody_builtins(bondsim::graph::builtin_registry());
+
+  std::vector<Result> results;
+  results.push_back(bench("planar pendulum DAE (baseline)", root + "/bench/multibody/planar_pendulum.bgm", reps));
+  results.push_back(bench("IRB 1600", root + "/models/abb_irb1600.bgm", reps));
+  results.push_back(bench("impact pendulum", root + "/models/impact_pendulum.bgm", reps));
+  const double baseline = results[0].median_s;
+
+  std::printf("| model | unknowns | t_end s | median wall s | min s | real-time factor | / baseline | load+compile s |"
+              " steps | residuals | Jacobians | factorizations | Newton iters | err-test fails | events |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto& r : results) {
+    if (!r.ok) {
+      std::printf("| %s | failed: %s |\n", r.name.c_str(), r.message.c_str());
+      continue;
+    }
+    std::printf("| %s | %zu | %g | %.4f | %.4f | %.0f | %.1f | %.3f | %ld | %ld | %ld | %ld | %ld | %ld | %ld |\n",
+                r.name.c_str(), r.unknowns, r.t_end, r.median_s, r.min_s, r.t_end / r.median_s,
+                r.median_s / baseline, r.load_s, r.stats.steps, r.stats.residual_evals, r.stats.jacobian_evals,
+                r.stats.linear_setups, r.stats.nonlinear_iters, r.stats.error_test_fails, r.stats.events);
+  }
+  std::printf("\nmedian of %d repetitions each, outputs evaluated at every output time but not written\n", reps);
+  return 0;
+}
