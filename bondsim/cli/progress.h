@@ -10,6 +10,7 @@ namespace bondsim::cli {
 
 class Progress : public solve::Observer {
  public:
+  bool needs_state() const override { return false; }
   void begin(const solve::RunHeader& h) override;
   void sample(const solve::Sample& s) override;
   void end(solve::RunEnd how, double t) override;

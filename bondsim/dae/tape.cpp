@@ -100,6 +100,8 @@ Tape::Tape(const ExprPool& pool, std::span<const ExprId> roots, const ModeMap& m
     } else if (arity(n.op) == 0) {
       in.code = code_of(n.op);
       in.a = n.a;
+      if (n.op == Op::Var) var_reads_.push_back(n.a);
+      if (n.op == Op::Der) der_reads_.push_back(n.a);
     } else {
       in.code = code_of(n.op);
       const int k = arity(n.op);
@@ -131,6 +133,8 @@ Tape::Tape(const ExprPool& pool, std::span<const ExprId> roots, const ModeMap& m
     blocks_.back().end = static_cast<std::uint32_t>(code_.size());
   }
   for (ExprId r : roots) roots_.push_back(slot.at(r));
+  std::sort(var_reads_.begin(), var_reads_.end());
+  std::sort(der_reads_.begin(), der_reads_.end());
 }
 
 // One loop per block; EACH(expr) runs expr for every instruction `in` of the block.

@@ -55,6 +55,10 @@ class Tape {
   std::size_t instructions() const { return code_.size(); }
   std::size_t slots() const { return constants_.size(); }
   std::size_t blocks() const { return blocks_.size(); }
+  // The unknowns the tape reads (Var leaves) and those whose derivative it reads (Der
+  // leaves), sorted: the solver interpolates only these for output rows.
+  const std::vector<std::uint32_t>& var_reads() const { return var_reads_; }
+  const std::vector<std::uint32_t>& der_reads() const { return der_reads_; }
 
  private:
   struct Block {
@@ -65,6 +69,7 @@ class Tape {
   std::vector<Block> blocks_;
   std::vector<double> constants_;  // initial slot values: constants, zeros elsewhere
   std::vector<std::uint32_t> roots_;
+  std::vector<std::uint32_t> var_reads_, der_reads_;
 };
 
 }  // namespace bondsim::dae

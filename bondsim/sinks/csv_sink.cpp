@@ -19,6 +19,8 @@ CsvSink::CsvSink(std::filesystem::path file, double flush_interval_s)
   fd_ = ::open(file_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0)
     throw std::runtime_error("cannot create " + file_.string() + ": " + std::strerror(errno));
+  pending_.reserve(kWakeBytes + 4096);
+  writing_.reserve(kWakeBytes + 4096);
   thread_ = std::thread([this] { flusher(); });
 }
 
@@ -85,11 +87,11 @@ void CsvSink::flusher() {
   while (!stop_) {
     wake_.wait_for(lock, interval_, [this] { return stop_ || pending_.size() >= kWakeBytes; });
     if (pending_.empty()) continue;
-    std::string batch;
-    batch.swap(pending_);
+    writing_.swap(pending_);
     lock.unlock();
     try {
-      write_all(batch);
+      write_all(writing_);
+      writing_.clear();
     } catch (const std::exception& e) {
       lock.lock();
       error_ = e.what();

@@ -28,6 +28,7 @@ class CsvSink : public solve::Observer {
   CsvSink(const CsvSink&) = delete;
   CsvSink& operator=(const CsvSink&) = delete;
 
+  bool needs_state() const override { return false; }
   void begin(const solve::RunHeader& header) override;
   void sample(const solve::Sample& s) override;
   void end(solve::RunEnd how, double t_reached) override;
@@ -53,6 +54,8 @@ class CsvSink : public solve::Observer {
   std::mutex mutex_;  // guards pending_, stop_, error_
   std::condition_variable wake_;
   std::string pending_;
+  std::string writing_;  // the batch being written; swapped with pending_, so both
+                         // keep their capacity (no page faults for fresh buffers)
   bool stop_ = false;
   std::string error_;
   std::thread thread_;

@@ -2,6 +2,7 @@
 add_library(bondsim_solve
   stats.cpp
   projection.cpp
+  step_polynomial.cpp
   ida_integrator.cpp
   simulator.cpp
 )

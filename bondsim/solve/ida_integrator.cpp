@@ -137,7 +137,10 @@ bool IdaIntegrator::restart(double t, double tout1) {
   } else {
     check(IDAReInit(mem, t, y_.get(), yp_.get()), "IDAReInit");
   }
+  // IDAReInit zeroes IDA's own counters; the linear solver's (Jacobian evaluations) are
+  // zeroed when IDACalcIC next initialises it, so their baseline is 0.
   baseline_ = read_counters();
+  baseline_.jac = 0;
   const int flag = IDACalcIC(mem, IDA_YA_YDP_INIT, tout1);
   if (flag < 0) {
     if (last_error_.empty()) last_error_ = IDAGetReturnFlagName(flag);
@@ -149,6 +152,30 @@ bool IdaIntegrator::restart(double t, double tout1) {
 
 int IdaIntegrator::advance(double tout, double& tret) {
   return IDASolve(mem_.get(), tout, &tret, y_.get(), yp_.get(), IDA_NORMAL);
+}
+
+int IdaIntegrator::step(double tout, double& tret) {
+  return IDASolve(mem_.get(), tout, &tret, y_.get(), yp_.get(), IDA_ONE_STEP);
+}
+
+void IdaIntegrator::set_stop_time(double t) { check(IDASetStopTime(mem_.get(), t), "stop time"); }
+
+void IdaIntegrator::load_polynomial(StepPolynomial& p) {
+  void* mem = mem_.get();
+  int order = 1;
+  double tn = 0.0;
+  IDAGetLastOrder(mem, &order);
+  IDAGetCurrentTime(mem, &tn);
+  if (!dky_) dky_.reset(N_VClone(y_.get()));
+  const std::size_t n = model_.size();
+  p.reset(n, order, tn);
+  double factorial = 1.0;
+  for (int k = 0; k <= order; ++k) {
+    if (k > 0) factorial *= static_cast<double>(k);
+    check(IDAGetDky(mem, tn, k, dky_.get()), "IDAGetDky");
+    const double* d = N_VGetArrayPointer(dky_.get());
+    for (std::size_t i = 0; i < n; ++i) p.at(i, k) = d[i] / factorial;
+  }
 }
 
 std::vector<int> IdaIntegrator::roots_found() {

@@ -12,6 +12,7 @@
 #include "bondsim/dae/compiled.h"
 #include "bondsim/solve/options.h"
 #include "bondsim/solve/stats.h"
+#include "bondsim/solve/step_polynomial.h"
 #include "bondsim/solve/sundials_handles.h"
 
 namespace bondsim::solve {
@@ -33,6 +34,12 @@ class IdaIntegrator {
 
   // IDASolve(..., IDA_NORMAL): y, yp at tret (= tout, or a root before it).
   int advance(double tout, double& tret);
+  // One internal step (IDA_ONE_STEP), never past the stop time; y, yp at tret (the
+  // step's end, the stop time, or a root inside the step).
+  int step(double tout, double& tret);
+  void set_stop_time(double t);
+  // The interpolating polynomial of the step just taken.
+  void load_polynomial(StepPolynomial& p);
   std::vector<int> roots_found();
 
   void add_counters(RunStats& stats);  // counters since the last restart, then rebaseline
@@ -59,7 +66,7 @@ class IdaIntegrator {
   const std::vector<double>& modes_;
   std::vector<double> rws_, jws_, gws_;
   ContextHandle ctx_;
-  VectorHandle y_, yp_, id_;
+  VectorHandle y_, yp_, id_, dky_;
   MatrixHandle A_;
   LinearSolverHandle ls_;
   NonlinearSolverHandle nls_;  // declared before mem_: IDA is freed first

@@ -32,6 +32,10 @@ enum class RunEnd { Completed, Interrupted, Failed };
 class Observer {
  public:
   virtual ~Observer() = default;
+  // Whether sample() reads Sample::y and yp.  The solver interpolates the whole state
+  // for a sample only if some observer needs it; otherwise only what the outputs read
+  // (Sample::y and yp then hold those entries only, the rest unspecified).
+  virtual bool needs_state() const { return true; }
   virtual void begin(const RunHeader&) {}
   virtual void sample(const Sample& s) = 0;
   virtual void event(double /*t*/, const std::string& /*what*/) {}

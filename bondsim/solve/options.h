@@ -20,7 +20,7 @@ struct SolverOptions {
   LinearSolverKind linear_solver = LinearSolverKind::Automatic;
   // Automatic: KLU from this many unknowns on, dense LU below (bench/engine measures
   // where the two cross on this machine; docs/solver.md gives the numbers).
-  std::size_t sparse_threshold = 60;
+  std::size_t sparse_threshold = 16;
   // Leave algebraic unknowns out of IDA's local error test.  They are determined by the
   // differential ones through index-1 equations, so their error follows the states'.
   bool suppress_algebraic = true;

@@ -8,6 +8,7 @@
 
 #include "bondsim/solve/ida_integrator.h"
 #include "bondsim/solve/projection.h"
+#include "bondsim/solve/step_polynomial.h"
 
 namespace bondsim::solve {
 
@@ -45,6 +46,9 @@ struct Simulator::Impl {
   std::vector<double> ows, sws, tws;  // output, send, truth workspaces
   std::vector<double> outputs, sends;
   std::vector<double> y_plain, yp_plain;  // n == 0 or before IDA exists
+  StepPolynomial poly;                    // the last step's interpolant
+  std::vector<double> ybuf, ypbuf;        // interpolated unknowns at a sample
+  bool full_state = false;                // some observer reads Sample::y / yp
 
   Impl(const dae::CompiledDae& m, SolverOptions o)
       : model(m),
@@ -59,6 +63,8 @@ struct Simulator::Impl {
     modes.assign(m.relations().size(), 0.0);
     y_plain.assign(m.size(), 0.0);
     yp_plain.assign(m.size(), 0.0);
+    ybuf.assign(m.size(), 0.0);
+    ypbuf.assign(m.size(), 0.0);
     if (m.size() > 0) ida = std::make_unique<IdaIntegrator>(m, opt, inputs, modes);
     stats.unknowns = m.size();
     stats.jacobian_nonzeros = m.jacobian_entries().size();
@@ -164,30 +170,43 @@ struct Simulator::Impl {
     }
   }
 
-  void emit(double t) {
-    model.outputs().run(at(t), ows.data());
+  // An output row from given unknowns (the consistent ones after a restart, or values
+  // interpolated from the step polynomial).
+  void emit(double t, const double* yy, const double* yyp) {
+    model.outputs().run({t, yy, yyp, inputs.data(), modes.data()}, ows.data());
     const auto& slots = model.outputs().root_slots();
     for (std::size_t i = 0; i < slots.size(); ++i) outputs[i] = ows[slots[i]];
     Sample s;
     s.t = t;
     s.outputs = outputs;
-    s.y = std::span<const double>(y(), model.size());
-    s.yp = std::span<const double>(yp(), model.size());
+    s.y = std::span<const double>(yy, model.size());
+    s.yp = std::span<const double>(yyp, model.size());
     for (Observer* o : observers) o->sample(s);
     ++stats.outputs;
-    if (!projection.empty()) {
-      const ProjectionResult d = projection.measure(t, y(), yp(), inputs.data(), modes.data());
-      if (!(d.residual <= stats.constraint_drift)) {
-        stats.constraint_drift = d.residual;
-        stats.drift_time = t;
-        stats.drift_constraint = model.dae().constraints[d.worst].origin;
-      }
+  }
+
+  void emit_interpolated(double t) {
+    if (full_state)
+      poly.eval_all(t, ybuf.data(), ypbuf.data());
+    else
+      poly.eval(t, model.outputs().var_reads(), model.outputs().der_reads(), ybuf.data(), ypbuf.data());
+    emit(t, ybuf.data(), ypbuf.data());
+  }
+
+  // Index reduction's leftover constraints, measured at the end of every step.
+  void measure_drift(double t) {
+    if (projection.empty()) return;
+    const ProjectionResult d = projection.measure(t, y(), yp(), inputs.data(), modes.data());
+    if (!(d.residual <= stats.constraint_drift)) {
+      stats.constraint_drift = d.residual;
+      stats.drift_time = t;
+      stats.drift_constraint = model.dae().constraints[d.worst].origin;
     }
   }
 
   // Returns true if the inputs changed.
-  bool do_exchange(double t) {
-    model.sends().run(at(t), sws.data());
+  bool do_exchange(double t, const double* yy, const double* yyp) {
+    model.sends().run({t, yy, yyp, inputs.data(), modes.data()}, sws.data());
     const auto& slots = model.sends().root_slots();
     for (std::size_t i = 0; i < slots.size(); ++i) sends[i] = sws[slots[i]];
     return exchange->exchange(t, sends, inputs);
@@ -221,6 +240,7 @@ struct Simulator::Impl {
 
     const double t0 = opt.t_start, dt = opt.output_interval;
     double t = t0;
+    for (Observer* o : observers) full_state = full_state || o->needs_state();
     try {
       if (!(dt > 0.0) || !(opt.t_end >= t0))
         throw RunFailure{"bad time grid: need output interval > 0 and t_end >= t_start"};
@@ -228,66 +248,104 @@ struct Simulator::Impl {
       modes = truth(t0);
       const double tout1 = t0 + std::min(dt, std::max(opt.t_end - t0, dt));
       restart(t0, tout1, true, {});
-      if (exchange && do_exchange(t0)) restart(t0, tout1, false, {});
-      emit(t0);
+      if (exchange && do_exchange(t0, y(), yp())) restart(t0, tout1, false, {});
+      emit(t0, y(), yp());
 
       // Output times t0 + k dt (computed, not accumulated), and t_end itself.
       const double ex_dt = exchange && exchange->interval() > 0 ? exchange->interval() : 0.0;
+      const double inf = std::numeric_limits<double>::infinity();
       std::size_t k = 1, kx = 1;
+      bool outputs_done = opt.t_end <= t0;
       const double eps = 1e-9 * dt;
       auto next_output = [&] {
+        if (outputs_done) return inf;
         const double tk = t0 + static_cast<double>(k) * dt;
         return tk > opt.t_end - eps ? opt.t_end : tk;
       };
+      // Without an exchange interval of its own, the exchange goes with every output.
       auto next_exchange = [&] {
-        return ex_dt > 0 ? t0 + static_cast<double>(kx) * ex_dt
-                         : std::numeric_limits<double>::infinity();
+        if (!exchange) return inf;
+        return ex_dt > 0 ? t0 + static_cast<double>(kx) * ex_dt : next_output();
       };
       int events_here = 0;
-      double last_event_t = -std::numeric_limits<double>::infinity();
-      while (t < opt.t_end) {
-        const double t_out = next_output(), t_ex = next_exchange();
-        const double tout = std::min(t_out, t_ex);
-        double tret = tout;
-        // An event can land on the next output time up to rounding; the restarted state
-        // there is the post-event one, which is what that output must show.
-        const bool already_there =
-            tout - t <= 1e3 * std::numeric_limits<double>::epsilon() *
-                            std::max({1.0, std::fabs(t), std::fabs(tout)});
-        if (ida && !already_there) {
-          const int flag = ida->advance(tout, tret);
-          if (stop_requested()) {
-            t = tret;
-            out.end = RunEnd::Interrupted;
-            out.message = "stopped at t = " + fmt(t) + " s";
+      double last_event_t = -inf;
+      while (!outputs_done) {
+        if (!ida) {  // nothing to integrate: outputs of t and inputs only
+          const double te = std::min(next_output(), next_exchange());
+          bool changed = false;
+          if (te == next_exchange()) {
+            changed = do_exchange(te, y(), yp());
+            ++kx;
+          }
+          (void)changed;
+          if (te == next_output()) {
+            emit(te, y(), yp());
+            ++k;
+            outputs_done = te >= opt.t_end;
+          }
+          t = te;
+          continue;
+        }
+        // One IDA step, never past the end or the next exchange (inputs may change there).
+        const double t_stop = std::min(opt.t_end, next_exchange());
+        ida->set_stop_time(t_stop);
+        double tret = t_stop;
+        // tout only sets IDA's first step size: the next row's time, not the end (and not
+        // the current time, when a restart fell on a row's time).
+        double tout = std::min(next_output(), t_stop);
+        if (!(tout > t + 1e-6 * dt)) tout = t_stop;
+        const int flag = ida->step(tout, tret);
+        if (stop_requested()) {
+          out.end = RunEnd::Interrupted;
+          out.message = "stopped at t = " + fmt(t) + " s";
+          break;
+        }
+        if (flag < 0) throw RunFailure{"IDA failed at t = " + fmt(tret) + " s: " + ida->last_error()};
+        ida->load_polynomial(poly);
+        measure_drift(tret);
+        const bool root = flag == IDA_ROOT_RETURN;
+        const double limit = flag == IDA_TSTOP_RETURN ? t_stop : tret;
+        const double fuzz = 64 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::fabs(limit));
+        // Rows and exchanges inside the step, in time order: before a root only those
+        // strictly before it (the ones at the root show the state after the event).
+        bool restarted = false;
+        for (;;) {
+          const double to = next_output(), tx = next_exchange();
+          const double te = std::min(to, tx);
+          if (root ? !(te < limit - fuzz) : !(te <= limit + fuzz)) break;
+          bool changed = false;
+          if (te == tx) {
+            poly.eval_all(te, ybuf.data(), ypbuf.data());
+            changed = do_exchange(te, ybuf.data(), ypbuf.data());
+            ++kx;
+          }
+          if (te == to) {
+            emit_interpolated(te);
+            ++k;
+            outputs_done = te >= opt.t_end;
+          }
+          t = te;
+          if (stop_requested()) break;
+          if (changed && !outputs_done) {
+            poly.eval_all(te, y(), yp());
+            ida->add_counters(stats);
+            restart(te, next_output(), false, {});
+            restarted = true;
             break;
           }
-          if (flag == IDA_ROOT_RETURN) {
-            t = tret;
-            events_here = (t - last_event_t <= 1e-12 * (1.0 + std::fabs(t))) ? events_here + 1 : 0;
-            last_event_t = t;
-            if (events_here > 100)
-              throw RunFailure{"events chatter at t = " + fmt(t) + " s (over 100 at one instant)"};
-            handle_roots(t, tout);
-            continue;
-          }
-          if (flag < 0)
-            throw RunFailure{"IDA failed at t = " + fmt(tret) + " s: " + ida->last_error()};
         }
-        t = tout;
-        bool inputs_changed = false;
-        if (tout == t_ex) {
-          inputs_changed = do_exchange(t);
-          ++kx;
+        if (stop_requested()) {
+          out.end = RunEnd::Interrupted;
+          out.message = "stopped at t = " + fmt(t) + " s";
+          break;
         }
-        if (tout == t_out) {
-          emit(t);
-          ++k;
-        }
-        if (inputs_changed && t < opt.t_end) {
-          ida->add_counters(stats);
-          restart(t, next_output(), false, {});
-        }
+        if (restarted || outputs_done || !root) continue;
+        t = tret;
+        events_here = (t - last_event_t <= 1e-12 * (1.0 + std::fabs(t))) ? events_here + 1 : 0;
+        last_event_t = t;
+        if (events_here > 100)
+          throw RunFailure{"events chatter at t = " + fmt(t) + " s (over 100 at one instant)"};
+        handle_roots(t, next_output());
       }
     } catch (const RunFailure& f) {
       out.end = RunEnd::Failed;

@@ -148,3 +148,72 @@ TEST(Integration, SolverFailureIsReportedWithTheTime) {
   EXPECT_GE(rec.t.size(), 10u);  // the rows before the failure were delivered
   EXPECT_EQ(rec.how, solve::RunEnd::Failed);
 }
+
+namespace {
+// Reads only the outputs: the solver then interpolates just what they need.
+class OutputsOnly : public Recorder {
+ public:
+  bool needs_state() const override { return false; }
+};
+}  // namespace
+
+TEST(Integration, OutputsAreTheSameWhetherOrNotTheStateIsInterpolated) {
+  const dae::CompiledDae model(dae::analyse(damped_oscillator(2.0, 0.4, 50.0)));
+  solve::SolverOptions opt;
+  opt.t_end = 2.0;
+  opt.output_interval = 0.003;  // several rows per step
+  Recorder full;
+  OutputsOnly partial;
+  {
+    solve::Simulator sim(model, opt);
+    sim.add_observer(full);
+    ASSERT_EQ(sim.run().end, solve::RunEnd::Completed);
+  }
+  {
+    solve::Simulator sim(model, opt);
+    sim.add_observer(partial);
+    ASSERT_EQ(sim.run().end, solve::RunEnd::Completed);
+  }
+  ASSERT_EQ(full.rows.size(), partial.rows.size());
+  for (std::size_t i = 0; i < full.rows.size(); ++i)
+    EXPECT_EQ(full.rows[i], partial.rows[i]) << "row " << i;  // same arithmetic, bit for bit
+}
+
+namespace {
+// Checks, at every sample, that the state it is given agrees with the outputs.
+class StateReader : public solve::Observer {
+ public:
+  StateReader(std::size_t x_slot, std::size_t v_slot) : x_(x_slot), v_(v_slot) {}
+  void sample(const solve::Sample& s) override {
+    worst = std::max(worst, std::fabs(s.y[x_] - s.outputs[0]));
+    worst = std::max(worst, std::fabs(s.yp[x_] - s.y[v_]));  // der(x) = v, to interpolation error
+    ++samples;
+  }
+  double worst = 0.0;
+  int samples = 0;
+
+ private:
+  std::size_t x_, v_;
+};
+}  // namespace
+
+TEST(Integration, ObserversThatNeedTheStateGetAllOfIt) {
+  const dae::CompiledDae model(dae::analyse(damped_oscillator(2.0, 0.4, 50.0)));
+  std::size_t xs = 0, vs = 0;
+  for (std::size_t i = 0; i < model.size(); ++i) {
+    if (model.dae().unknowns[i].name == "x") xs = i;
+    if (model.dae().unknowns[i].name == "v") vs = i;
+  }
+  solve::SolverOptions opt;
+  opt.t_end = 2.0;
+  opt.output_interval = 0.003;
+  opt.rtol = 1e-9;
+  opt.atol = 1e-11;
+  solve::Simulator sim(model, opt);
+  StateReader reader(xs, vs);
+  sim.add_observer(reader);
+  ASSERT_EQ(sim.run().end, solve::RunEnd::Completed);
+  EXPECT_EQ(reader.samples, 668);
+  // The interpolant's derivative matches v to its own accuracy (orders above rtol).
+  EXPECT_LT(reader.worst, 1e-6);
+}
