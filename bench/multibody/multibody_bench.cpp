@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -24,6 +25,14 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// This process's CPU time: less disturbed than wall time when other jobs share the
+// machine (the medians of both are printed).
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 class CountingSink : public bondsim::solve::Observer {
  public:
@@ -43,7 +52,7 @@ double median(std::vector<double> v) {
 
 struct Result {
   std::string name;
-  double t_end = 0.0, load_s = 0.0, median_s = 0.0, min_s = 0.0;
+  double t_end = 0.0, load_s = 0.0, median_s = 0.0, min_s = 0.0, median_cpu_s = 0.0;
   std::size_t unknowns = 0;
   bondsim::solve::RunStats stats;
   bool ok = true;
@@ -66,14 +75,16 @@ Result bench(const std::string& name, const std::string& path, int reps) {
   opt.atol = d.atol.value_or(1e-8);
   if (d.max_step) opt.max_step = d.max_step;
   r.t_end = opt.t_end;
-  std::vector<double> times;
+  std::vector<double> times, cpu;
   for (int k = 0; k < reps; ++k) {
     bondsim::solve::Simulator sim(model, opt);
     CountingSink sink;
     sim.add_observer(sink);
     const auto t0 = Clock::now();
+    const double c0 = cpu_seconds();
     const auto outcome = sim.run();
     times.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+    cpu.push_back(cpu_seconds() - c0);
     if (outcome.end != bondsim::solve::RunEnd::Completed) {
       r.ok = false;
       r.message = outcome.message;
@@ -84,6 +95,7 @@ Result bench(const std::string& name, const std::string& path, int reps) {
   }
   std::fprintf(stderr, "\n");
   r.median_s = median(times);
+  r.median_cpu_s = median(cpu);
   r.min_s = *std::min_element(times.begin(), times.end());
   return r;
 }
@@ -105,19 +117,21 @@ int main(int argc, char** argv) {
   results.push_back(bench("impact pendulum", root + "/models/impact_pendulum.bgm", reps));
   const double baseline = results[0].median_s;
 
-  std::printf("| model | unknowns | t_end s | median wall s | min s | real-time factor | / baseline | load+compile s |"
-              " steps | residuals | Jacobians | factorizations | Newton iters | err-test fails | events |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| model | unknowns | t_end s | median wall s | min s | median CPU s | real-time factor | / baseline |"
+              " load+compile s | steps | residuals | Jacobians | factorizations | Newton iters | err-test fails |"
+              " events |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& r : results) {
     if (!r.ok) {
       std::printf("| %s | failed: %s |\n", r.name.c_str(), r.message.c_str());
       continue;
     }
-    std::printf("| %s | %zu | %g | %.4f | %.4f | %.0f | %.1f | %.3f | %ld | %ld | %ld | %ld | %ld | %ld | %ld |\n",
-                r.name.c_str(), r.unknowns, r.t_end, r.median_s, r.min_s, r.t_end / r.median_s,
+    std::printf("| %s | %zu | %g | %.4f | %.4f | %.4f | %.0f | %.1f | %.3f | %ld | %ld | %ld | %ld | %ld | %ld | %ld |\n",
+                r.name.c_str(), r.unknowns, r.t_end, r.median_s, r.min_s, r.median_cpu_s, r.t_end / r.median_s,
                 r.median_s / baseline, r.load_s, r.stats.steps, r.stats.residual_evals, r.stats.jacobian_evals,
                 r.stats.linear_setups, r.stats.nonlinear_iters, r.stats.error_test_fails, r.stats.events);
   }
-  std::printf("\nmedian of %d repetitions each, outputs evaluated at every output time but not written\n", reps);
+  std::printf("\nmedian of %d repetitions each (real-time factor = t_end / median wall), outputs evaluated at every\n"
+              "output time but not written; / baseline = median wall over the planar pendulum's\n", reps);
   return 0;
 }

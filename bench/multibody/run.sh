@@ -20,12 +20,12 @@ for model in abb_irb1600 impact_pendulum; do
   walls=()
   for ((i = 0; i < reps; i++)); do
     start=$(date +%s.%N)
-    "$build/bondsim/cli/bondsim" run "$root/models/$model" --out "$csv" --stats 2>"$csv.stats" >/dev/null
+    "$build/bondsim/cli/bondsim" run "$root/models/$model" --out "$csv" --stats >"$csv.stats" 2>/dev/null
     end=$(date +%s.%N)
     walls+=("$(echo "$end - $start" | bc -l)")
   done
   median=$(printf '%s\n' "${walls[@]}" | sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}')
   printf '%s: median %.4f s for the whole process (%s rows)\n' "$model" "$median" "$(($(wc -l <"$csv") - 1))"
-  grep -E "steps|wall" "$csv.stats" | sed 's/^/    /'
+  grep -E "^(unknowns|steps|events|wall)" "$csv.stats" | sed 's/^/    /' || true
 done
 rm -f "$csv.stats"

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "tests/support/irb1600_chain.h"
+#include "tests/support/irb1600_dh.h"
 
 namespace bt = bondsim::testing;
 
@@ -34,5 +35,22 @@ TEST(ReferenceIrb1600Eq3, StartsAtZeroAndEndsAtThePapersPose) {
     EXPECT_NEAR(bt::irb1600_eq3_qd(i, 0.0), -bt::kIrb1600Eq3Amplitude[static_cast<std::size_t>(i - 1)] *
                                                 std::numbers::pi * std::numbers::pi / 10.0,
                 1e-15);
+  }
+}
+
+TEST(ReferenceIrb1600Eq3, AgreesWithTheDhHeaderAndItsKinematics) {
+  // tests/support/irb1600_dh.h (written independently for the visualizer) has the same
+  // motion and the paper's DH chain (Eq. 1-2); the dynamics' chain (Table 4 axes and
+  // offsets) must put the flange at the same place along the whole motion.
+  const bt::RevoluteChain chain = bt::irb1600_chain();
+  for (double t = 0.0; t <= 25.0; t += 0.25) {
+    for (int i = 1; i <= 6; ++i) {
+      EXPECT_NEAR(bt::irb1600_eq3_q(i, t), bt::irb1600_eq3_angle(i, t), 1e-15);
+      EXPECT_NEAR(bt::irb1600_eq3_qd(i, t), bt::irb1600_eq3_omega(i, t), 1e-15);
+    }
+    const Eigen::Vector3d dh = bt::irb1600_tip(bt::irb1600_eq3_angles(t)) * 1e-3;  // mm -> m
+    const Eigen::Vector3d flange = bt::irb1600_flange(chain, bt::irb1600_eq3_q(t));
+    // Two products of six rotations on O(1) m lengths: rounding only.
+    EXPECT_LT((dh - flange).norm(), 1e-14) << "t = " << t;
   }
 }
