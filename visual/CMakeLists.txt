@@ -3,6 +3,7 @@
 #   mesh/    primitives, part loading (assimp)         render/ OSMesa + OpenGL, camera
 #   image/   PNG encoding (libpng), off the render thread
 #   partgen/ the program that generates the project's part meshes (models/parts/)
+#   serve/   the co-simulation server's work (probes, frame schedule, render thread)
 #   cli/     the `bondsim-visual` program
 add_subdirectory(image)
 add_subdirectory(render)
@@ -11,4 +12,5 @@ add_subdirectory(partgen)
 add_subdirectory(mesh)
 add_subdirectory(script)
 add_subdirectory(scene)
+add_subdirectory(serve)
 add_subdirectory(cli)

@@ -84,6 +84,7 @@ struct Server::Impl {
         c.reset();  // closes our ends, so a client still holding its own sees end of stream
         if (!s.started && s.end == SessionEnd::PeerLost) continue;  // not a session: wait on
         last = std::move(s);
+        if (options.on_session_end) options.on_session_end(last);
         if (!options.persist || last.end == SessionEnd::Stopped) return;
         report("waiting for the next client on " + describe());
       }

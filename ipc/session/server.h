@@ -23,6 +23,8 @@
 
 namespace bondsim::ipc {
 
+struct SessionSummary;
+
 struct ServerOptions {
   ServerOffer offer;  // TCP: an empty token is taken from $BONDSIM_TOKEN
   bool persist = false;
@@ -34,6 +36,10 @@ struct ServerOptions {
   bool cleanup_on_signal = true;  // remove the FIFOs on SIGINT/SIGTERM/SIGHUP (fifo/signals.h)
   // Connections, rejections, faults; called from the listener thread.  Default: stderr.
   std::function<void(const std::string&)> report;
+  // Called on the listener thread when a session has ended (after its report), before
+  // the next client is awaited: a persistent server's program finishes its per-session
+  // work here (the visualizer's frames).  Not called for a client that left without a byte.
+  std::function<void(const SessionSummary&)> on_session_end;
 };
 
 enum class SessionEnd {

@@ -2,10 +2,12 @@
 add_executable(bondsim-visual
   main.cpp
   scene_options.cpp
+  view_options.cpp
   number_format.cpp
   cmd_check.cpp
   cmd_probe.cpp
   cmd_render.cpp
+  cmd_serve.cpp
 )
-target_link_libraries(bondsim-visual PRIVATE bondsim_visual_scene bondsim_visual_render CLI11::CLI11)
+target_link_libraries(bondsim-visual PRIVATE bondsim_visual_scene bondsim_visual_render bondsim_visual_serve CLI11::CLI11)
 bondsim_defaults(bondsim-visual)

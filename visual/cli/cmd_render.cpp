@@ -5,7 +5,6 @@
 // This file only maps the command line onto visual/render (renderer, camera, frame
 // sequence) and the scene's kinematics.
 
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -14,6 +13,7 @@
 
 #include "visual/cli/commands.h"
 #include "visual/cli/scene_options.h"
+#include "visual/cli/view_options.h"
 #include "visual/image/atomic_file.h"
 #include "visual/image/png_codec.h"
 #include "visual/render/renderer.h"
@@ -33,70 +33,8 @@ struct RenderCommandOptions {
   std::string trajectory;
   std::string frames;
   double fps = 25.0;
-  std::string size = "640x480";
-  double azimuth = 0.0;
-  double elevation = 0.0;
-  double distance = 0.0;  // 0: fit the scene
-  std::string target;
-  double fov = 30.0;
-  std::string background;
-  bool grid = false;
-  int samples = 4;
-  bool no_aa = false;
-  bool no_cull = false;
-  bool per_pixel = false;
-  int png_level = 1;
-  int encoder_threads = FrameWriterOptions{}.threads;
-  int gl_threads = -1;  // -1: llvmpipe's default
+  ViewOptions view;
 };
-
-void parse_size(const std::string& text, int& width, int& height) {
-  const std::size_t x = text.find_first_of("xX");
-  std::size_t used_w = 0, used_h = 0;
-  try {
-    if (x == std::string::npos) throw std::invalid_argument("no x");
-    width = std::stoi(text.substr(0, x), &used_w);
-    height = std::stoi(text.substr(x + 1), &used_h);
-  } catch (const std::exception&) {
-    used_w = 0;
-  }
-  if (x == std::string::npos || used_w != x || used_h != text.size() - x - 1 || width < 1 || height < 1 ||
-      width > 16384 || height > 16384)
-    throw std::runtime_error("--size: '" + text + "', expected WIDTHxHEIGHT such as 640x480 (1..16384 each)");
-}
-
-Eigen::Vector3d parse_vector3(const std::string& text, const std::string& option) {
-  const std::vector<double> v = parse_value_list(text, option);
-  if (v.size() != 3)
-    throw std::runtime_error(option + ": " + std::to_string(v.size()) + " values, expected 3 (x,y,z)");
-  return {v[0], v[1], v[2]};
-}
-
-RenderOptions render_options_from(const RenderCommandOptions& o) {
-  RenderOptions r;
-  parse_size(o.size, r.width, r.height);
-  r.samples = o.no_aa ? 1 : o.samples;
-  r.cull_back_faces = !o.no_cull;
-  r.lighting = o.per_pixel ? Lighting::PerPixel : Lighting::PerVertex;
-  r.show_floor_grid = o.grid;
-  if (!o.background.empty()) {
-    const Eigen::Vector3d c = parse_vector3(o.background, "--background");
-    if ((c.array() < 0.0).any() || (c.array() > 1.0).any())
-      throw std::runtime_error("--background: '" + o.background + "', expected r,g,b each in 0..1");
-    r.background = c.cast<float>();
-  }
-  return r;
-}
-
-CameraOptions camera_options_from(const RenderCommandOptions& o) {
-  CameraOptions c;
-  c.azimuth_deg = o.azimuth;
-  c.elevation_deg = o.elevation;
-  if (o.distance > 0.0) c.distance_mm = o.distance;
-  if (!o.target.empty()) c.target_mm = parse_vector3(o.target, "--target");
-  c.fov_y_deg = o.fov;
-  return c;
-}
 
 // Body frames in the viewer frame: the system transform, then the kinematic chain.
 BodyPoses viewer_poses(const Scene& scene, const Pose& pose) {
@@ -108,14 +46,14 @@ BodyPoses viewer_poses(const Scene& scene, const Pose& pose) {
 void render_one_frame(const Scene& scene, const RenderCommandOptions& o) {
   const Pose pose = pose_or_throw(scene, o.pose);
   const BodyPoses poses = viewer_poses(scene, pose);
-  RenderOptions options = render_options_from(o);
+  RenderOptions options = render_options_from(o.view);
   const Eigen::AlignedBox3d box = SceneBounds(scene).at(poses);
   if (options.show_floor_grid) options.floor_grid = floor_grid_below(box);
-  const Camera camera = frame_camera(bounding_sphere(box), camera_options_from(o),
+  const Camera camera = frame_camera(bounding_sphere(box), camera_options_from(o.view),
                                      static_cast<double>(options.width) / options.height);
   Renderer renderer(scene, options);
   PngOptions png;
-  png.compression_level = o.png_level;
+  png.compression_level = o.view.png_level;
   write_file_atomically(o.out, encode_png(renderer.render(poses, camera), png));
   std::cerr << "render: wrote " << o.out << " (" << options.width << "x" << options.height << ")\n";
 }
@@ -158,10 +96,9 @@ void render_frame_sequence(const Scene& scene, const RenderCommandOptions& o) {
 
   SequenceSettings settings;
   settings.frames_dir = o.frames;
-  settings.camera = camera_options_from(o);
-  settings.render = render_options_from(o);
-  settings.writer.threads = o.encoder_threads;
-  settings.writer.png.compression_level = o.png_level;
+  settings.camera = camera_options_from(o.view);
+  settings.render = render_options_from(o.view);
+  settings.writer = writer_options_from(o.view);
   render_sequence(scene, frames, settings, &std::cerr);
 }
 
@@ -183,44 +120,21 @@ void add_render_command(CLI::App& app) {
   CLI::Option* frames =
       sub->add_option("--frames", o->frames, "folder for frame_00000.png, ... (created if missing)")->type_name("DIR");
   CLI::Option* fps = sub->add_option("--fps", o->fps, "frames per second of simulated time (default 25)");
-  sub->add_option("--size", o->size, "image size (default 640x480)")->type_name("WxH");
-  sub->add_option("--azimuth", o->azimuth, "camera azimuth about the viewer's y axis, degrees (default 0)");
-  sub->add_option("--elevation", o->elevation, "camera elevation above the target, degrees (default 0)");
-  sub->add_option("--distance", o->distance, "camera distance from the target, mm (default: fit the scene)")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--target", o->target, "point looked at, viewer frame, mm (default: the scene's centre)")
-      ->type_name("X,Y,Z");
-  sub->add_option("--fov", o->fov, "vertical field of view, degrees (default 30)")->check(CLI::Range(1.0, 179.0));
-  sub->add_option("--background", o->background, "background colour, each 0..1 (default 0.32,0.34,0.43)")
-      ->type_name("R,G,B");
-  sub->add_flag("--grid", o->grid, "draw a floor grid just below the scene");
-  CLI::Option* samples =
-      sub->add_option("--samples", o->samples, "anti-aliasing samples per pixel (default 4; 1 = off)")
-          ->check(CLI::Range(1, 64));
-  sub->add_flag("--no-aa", o->no_aa, "turn anti-aliasing off (same as --samples 1)")->excludes(samples);
-  sub->add_flag("--no-cull", o->no_cull, "draw back faces too (for meshes with inconsistent winding)");
-  sub->add_flag("--per-pixel-lighting", o->per_pixel, "light per pixel (Phong) instead of per vertex: slower");
-  sub->add_option("--png-level", o->png_level, "zlib level 0..9 (default 1: fast)")->check(CLI::Range(0, 9));
-  CLI::Option* encoders = sub->add_option("--encoder-threads", o->encoder_threads,
-                                          "PNG encoder threads for --frames (default 2)")
-                              ->check(CLI::Range(1, 64));
-  sub->add_option("--gl-threads", o->gl_threads,
-                  "llvmpipe rasteriser threads (sets LP_NUM_THREADS; default: llvmpipe's, one per core)")
-      ->check(CLI::Range(0, 64));
+  const ViewOptionHandles view = add_view_options(*sub, o->view);
 
   out->excludes(trajectory);
   pose->excludes(trajectory);
   trajectory->needs(frames);
   frames->needs(trajectory);
   fps->needs(trajectory);
-  encoders->needs(trajectory);
+  view.encoder_threads->needs(trajectory);
 
   sub->callback([o, out, trajectory] {
     if (!*out && !*trajectory)
       throw std::runtime_error("render: nothing to do, expected --out FILE.png (one frame) or "
                                "--trajectory FILE.csv --frames DIR (a sequence)");
     // llvmpipe reads this when the first context is made, which is below.
-    if (o->gl_threads >= 0) ::setenv("LP_NUM_THREADS", std::to_string(o->gl_threads).c_str(), 1);
+    apply_gl_threads(o->view);
     const Scene scene = load_scene_or_throw(o->scene);
     if (*out)
       render_one_frame(scene, *o);

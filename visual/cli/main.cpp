@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   cli::add_check_command(app);
   cli::add_probe_command(app);
   cli::add_render_command(app);
+  int exit_code = 0;  // set by subcommands that end with a status of their own
+  cli::add_serve_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -28,5 +30,5 @@ int main(int argc, char** argv) {
     std::cerr << "bondsim-visual: error: " << e.what() << '\n';
     return 1;
   }
-  return 0;
+  return exit_code;
 }

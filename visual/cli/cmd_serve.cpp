@@ -1,0 +1,129 @@
+// `bondsim-visual serve SCRIPT --pipe NAME | --listen [HOST:]PORT [--frames DIR --fps N]
+//  [--persist] [--token T] [--size WxH and the render command's camera options]`:
+// the visualizer's side of a co-simulation (docs/cosimulation.md).  It offers the
+// script's joints and probes in the handshake, answers every STATE with the probes at
+// those joint values, renders a frame every 1/fps of simulated time, and ends with the
+// session: 0 after BYE, 1 when the dynamics was lost or the session failed (the frames
+// written so far stay).  With --persist it waits for the next client instead.
+// This file maps the command line onto visual/serve and ipc/session.
+
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "ipc/protocol/error.h"
+#include "ipc/session/server.h"
+#include "visual/cli/commands.h"
+#include "visual/cli/scene_options.h"
+#include "visual/cli/view_options.h"
+#include "visual/render/scene_bounds.h"
+#include "visual/serve/scene_service.h"
+#include "visual/serve/workspace_bounds.h"
+
+namespace bondsim::visual::cli {
+namespace {
+
+struct ServeCommandOptions {
+  SceneOptions scene;
+  std::string pipe;
+  std::string listen;
+  std::string token;
+  std::string frames;
+  double fps = 25.0;
+  bool persist = false;
+  double idle_timeout = 0.0;
+  ViewOptions view;
+};
+
+// One camera for the whole run, chosen before any state arrives: around the reachable
+// workspace (workspace_bounds.h), unless --distance / --target say otherwise.
+FramePipelineSettings pipeline_settings(const Scene& scene, const ServeCommandOptions& o) {
+  FramePipelineSettings p;
+  p.render = render_options_from(o.view);
+  p.writer = writer_options_from(o.view);
+  const WorkspaceBounds reach = reachable_workspace(scene);
+  for (const std::string& w : reach.warnings) std::cerr << scene.source_file << ": warning: " << w << '\n';
+  if (p.render.show_floor_grid)
+    p.render.floor_grid = floor_grid_below(SceneBounds(scene).at(viewer_body_poses(scene, initial_pose(scene))));
+  p.camera = frame_camera(reach.sphere, camera_options_from(o.view),
+                          static_cast<double>(p.render.width) / p.render.height);
+  return p;
+}
+
+int serve(const ServeCommandOptions& o) {
+  apply_gl_threads(o.view);
+  const Scene scene = load_scene_or_throw(o.scene);
+  ServeSettings settings;
+  settings.progress = &std::cerr;
+  if (!o.frames.empty()) {
+    settings.frames_dir = o.frames;
+    settings.fps = o.fps;
+    settings.pipeline = pipeline_settings(scene, o);
+  }
+  SceneService service(scene, settings);
+
+  ipc::ServerOptions server_options;
+  server_options.offer = service.offer(o.token);
+  server_options.persist = o.persist;
+  if (o.idle_timeout > 0.0)
+    server_options.idle_timeout = std::chrono::milliseconds(static_cast<long long>(o.idle_timeout * 1000.0));
+  server_options.report = [](const std::string& text) { std::cerr << "bondsim-visual serve: " << text << std::endl; };
+  bool last_ok = false;
+  server_options.on_session_end = [&](const ipc::SessionSummary& s) { last_ok = service.end_session(s); };
+  std::unique_ptr<ipc::Server> server = o.pipe.empty() ? ipc::Server::on_tcp(o.listen, std::move(server_options))
+                                                       : ipc::Server::on_pipe(o.pipe, std::move(server_options));
+  server->start([&](const ipc::State& s) { return service.answer(s); });
+  // A machine-readable line for scripts and tests: the server accepts clients from now on.
+  std::cout << "ready " << (o.pipe.empty() ? "tcp " + std::to_string(server->port()) : "pipe " + o.pipe)
+            << std::endl;
+  const ipc::SessionSummary end = server->wait();
+  if (end.end == ipc::SessionEnd::Stopped && service.sessions() == 0) {
+    std::cerr << "bondsim-visual serve: " << end.message << '\n';
+    return 1;
+  }
+  if (!last_ok) {
+    std::cerr << "bondsim-visual serve: error: the co-simulation did not end with BYE ("
+              << ipc::end_name(end.end) << "): " << end.message << '\n';
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_serve_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<ServeCommandOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "serve", "serve a co-simulation: answer the dynamics' joint values with probe points, render frames");
+  add_scene_options(*sub, o->scene);
+  CLI::Option* pipe = sub->add_option("--pipe", o->pipe, "serve on the named pipe NAME (this computer)")
+                          ->type_name("NAME");
+  CLI::Option* listen =
+      sub->add_option("--listen", o->listen,
+                      "serve on TCP [HOST:]PORT (127.0.0.1 unless HOST is given; port 0: any free port)")
+          ->type_name("[HOST:]PORT");
+  sub->add_option("--token", o->token,
+                  "TCP: the shared token a client must send (default $BONDSIM_TOKEN; required beyond loopback)")
+      ->needs(listen);
+  CLI::Option* frames =
+      sub->add_option("--frames", o->frames, "write frame_00000.png, ... here (created if missing)")->type_name("DIR");
+  sub->add_option("--fps", o->fps, "frames per second of simulated time (default 25)")
+      ->check(CLI::PositiveNumber)
+      ->needs(frames);
+  sub->add_flag("--persist", o->persist, "after a session, wait for the next client instead of exiting");
+  sub->add_option("--idle-timeout", o->idle_timeout,
+                  "give a session up after this many seconds without a STATE (default: wait; a dead "
+                  "client is noticed anyway)")
+      ->check(CLI::PositiveNumber);
+  const ViewOptionHandles view = add_view_options(*sub, o->view);
+  view.encoder_threads->needs(frames);
+  pipe->excludes(listen);
+  sub->callback([o, pipe, listen, &exit_code] {
+    if (!*pipe && !*listen)
+      throw std::runtime_error("serve: no endpoint, expected --pipe NAME or --listen [HOST:]PORT");
+    exit_code = serve(*o);
+  });
+}
+
+}  // namespace bondsim::visual::cli
