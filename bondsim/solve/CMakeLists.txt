@@ -3,6 +3,7 @@ add_library(bondsim_solve
   stats.cpp
   projection.cpp
   step_polynomial.cpp
+  serial_kernels.cpp
   ida_integrator.cpp
   simulator.cpp
 )

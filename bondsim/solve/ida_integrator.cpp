@@ -1,4 +1,5 @@
 #include "bondsim/solve/ida_integrator.h"
+#include "bondsim/solve/serial_kernels.h"
 
 #include <ida/ida_ls.h>
 #include <sunlinsol/sunlinsol_dense.h>
@@ -67,6 +68,10 @@ IdaIntegrator::IdaIntegrator(const dae::CompiledDae& model, const SolverOptions&
   // vectors are clones of y_ and inherit this.
   N_VEnableFusedOps_Serial(y_.get(), SUNTRUE);
   N_VEnableFusedOps_Serial(yp_.get(), SUNTRUE);
+  // ... and compiled kernels instead of the library's unoptimised ones (serial_kernels.h).
+  use_compiled_serial_kernels(y_.get());
+  use_compiled_serial_kernels(yp_.get());
+  use_compiled_serial_kernels(id_.get());
   N_VConst(0.0, yp_.get());
   double* id = N_VGetArrayPointer(id_.get());
   for (std::size_t i = 0; i < model.size(); ++i)
