@@ -36,6 +36,7 @@ double cpu_seconds() {
 
 class CountingSink : public bondsim::solve::Observer {
  public:
+  bool needs_state() const override { return false; }  // like the CSV sink: outputs only
   void sample(const bondsim::solve::Sample& s) override {
     ++rows;
     if (!s.outputs.empty()) last = s.outputs[0];
