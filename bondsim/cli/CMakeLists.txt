@@ -5,12 +5,15 @@ add_executable(bondsim
   run_settings.cpp
   interrupt.cpp
   progress.cpp
+  visual_process.cpp
+  cosim_options.cpp
+  cosim_session.cpp
   cmd_run.cpp
   cmd_check.cpp
   cmd_plot.cpp
   cmd_graph.cpp
   cmd_info.cpp
 )
-target_link_libraries(bondsim PRIVATE bondsim_graph bondsim_dae bondsim_solve bondsim_sinks
+target_link_libraries(bondsim PRIVATE bondsim_graph bondsim_dae bondsim_solve bondsim_sinks bondsim_ipc_exchange
   bondsim_plot bondsim_multibody_builtins CLI11::CLI11)
 bondsim_defaults(bondsim)

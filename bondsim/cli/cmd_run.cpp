@@ -1,9 +1,12 @@
 // `bondsim run MODEL [--t-end S] [--output-interval S] [--rtol R] [--atol A] --out FILE.csv`
+//   [--visual NAME|HOST:PORT | --with-visual SCRIPT ...]: co-simulation (cosim_options.h)
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "bondsim/cli/commands.h"
+#include "bondsim/cli/cosim_options.h"
+#include "bondsim/cli/cosim_session.h"
 #include "bondsim/cli/interrupt.h"
 #include "bondsim/cli/model_args.h"
 #include "bondsim/cli/progress.h"
@@ -27,6 +30,7 @@ struct RunArgs {
   std::size_t sparse_threshold = solve::SolverOptions{}.sparse_threshold;
   std::string error_test = "states";
   std::string newton_rate = "step";
+  CosimArgs cosim;
 };
 
 int run_command(const RunArgs& a) {
@@ -43,19 +47,30 @@ int run_command(const RunArgs& a) {
   opt.suppress_algebraic = a.error_test == "states";
   opt.fresh_newton_rate = a.newton_rate == "step";
 
+  // Connected (and the visualizer started) before the CSV is created: a failure here
+  // leaves an earlier results file as it was.
+  CosimSession cosim(a.cosim, a.model.model, model, opt);
   sinks::CsvSink csv(a.out);
   Progress progress;
   solve::Simulator sim(model, opt);
-  sim.add_observer(csv);
+  sim.add_observer(cosim.rows(csv));
   sim.add_observer(progress);
-  const solve::RunOutcome outcome = sim.run();
+  sim.set_exchange(cosim.exchange());
+  solve::RunOutcome outcome;
+  try {
+    outcome = sim.run();
+  } catch (const sinks::VisualLost& lost) {
+    outcome = cosim.after_loss(lost);
+    progress.end(outcome.end, outcome.t_reached);
+  }
+  const bool visual_ok = cosim.finish();
   for (const auto& w : sim.warnings()) std::cerr << "bondsim: warning: " << w << "\n";
   if (a.stats) std::cout << sim.stats().format() << std::flush;
 
   const std::string rows = std::to_string(csv.rows()) + " rows written to " + a.out;
   switch (outcome.end) {
     case solve::RunEnd::Completed:
-      return 0;
+      return visual_ok ? 0 : 1;
     case solve::RunEnd::Interrupted: {
       const int sig = stop_signal().load();
       std::cerr << "bondsim: interrupted by " << signal_name(sig) << " at t = " << outcome.t_reached
@@ -93,6 +108,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   sub->add_option("--newton-rate", a->newton_rate,
                   "Newton convergence rate: estimated in each step, or carried over as IDA does")
       ->check(CLI::IsMember({"step", "ida"}));
+  add_cosim_options(*sub, a->cosim);
   sub->callback([a, &exit_code] { exit_code = run_command(*a); });
 }
 

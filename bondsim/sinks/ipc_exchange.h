@@ -77,6 +77,9 @@ class IpcExchange : public solve::InputExchange {
   ~IpcExchange() override;
 
   double interval() const override;
+  // Only if the model's equations read a received input (else the received values only
+  // feed result columns, and the solver need not stop at exchanges).
+  bool affects_solution() const override { return restart_on_change_; }
   bool exchange(double t, std::span<const double> sends, std::span<double> inputs) override;
 
   // For the rows (received_columns.h).  The latest exchange's seq (0 before the first).

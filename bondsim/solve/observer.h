@@ -47,6 +47,10 @@ class InputExchange {
   virtual ~InputExchange() = default;
   // Seconds between exchanges; <= 0 means at every output time.
   virtual double interval() const = 0;
+  // Whether exchange() may change inputs that the model's equations read.  If not, the
+  // solver need not stop at exchange times: it interpolates the state there, as for
+  // output rows (exchange() must then return false).
+  virtual bool affects_solution() const { return true; }
   // sends: the model's IPC signals at t (IpcSpec::sends order); inputs: all of
   // System::inputs, to be updated in place.  Returns true if any input changed.
   virtual bool exchange(double t, std::span<const double> sends, std::span<double> inputs) = 0;

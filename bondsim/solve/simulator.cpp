@@ -286,8 +286,11 @@ struct Simulator::Impl {
           t = te;
           continue;
         }
-        // One IDA step, never past the end or the next exchange (inputs may change there).
-        const double t_stop = std::min(opt.t_end, next_exchange());
+        // One IDA step, never past the end or the next exchange (inputs may change there),
+        // unless the exchange cannot change what the equations read (then it is
+        // interpolated inside the step, like a row).
+        const bool stop_at_exchange = exchange && exchange->affects_solution();
+        const double t_stop = stop_at_exchange ? std::min(opt.t_end, next_exchange()) : opt.t_end;
         ida->set_stop_time(t_stop);
         double tret = t_stop;
         // tout only sets IDA's first step size: the next row's time, not the end (and not

@@ -25,11 +25,21 @@ WorkspaceBounds reachable_workspace(const Scene& scene) {
   Sphere moving{Eigen::Vector3d::Zero(), 0.0};
   bool any_moving = false;
   if (!scene.joints.empty()) {
-    moving.center = scene.system * scene.joints[0].offset.translation();
-    double chain = 0.0;  // |t_2| + ... + |t_k| plus prismatic travel up to joint k
+    // Frame 1 coordinates (joint 1's frame before its motion).  A revolute joint 1 turns
+    // everything after it about its axis, which keeps each point's distance from any
+    // point c on the axis: so the centre is the axis point nearest joint 2's origin.
+    const Joint& first = scene.joints[0];
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    if (first.type == JointType::Revolute && scene.joints.size() >= 2) {
+      const Eigen::Vector3d t2 = scene.joints[1].offset.translation();
+      c = t2.dot(first.axis) * first.axis;
+    }
+    moving.center = scene.system * (first.offset * c);
+    double chain = 0.0;  // bound on |origin of frame k - c| (plus prismatic travel)
     for (std::size_t k = 1; k < scene.bodies.size() && k <= scene.joints.size(); ++k) {
       const Joint& joint = scene.joints[k - 1];
-      if (k >= 2) chain += joint.offset.translation().norm();
+      if (k == 2) chain += (joint.offset.translation() - c).norm();
+      if (k >= 3) chain += joint.offset.translation().norm();
       if (joint.type == JointType::Prismatic) {
         if (joint.limit > 0.0)
           chain += joint.limit;
@@ -42,8 +52,13 @@ WorkspaceBounds reachable_workspace(const Scene& scene) {
       if (!body.rendered) continue;
       double reach = 0.0;
       for (const Mesh& mesh : body.meshes)
-        for (const Eigen::Vector3f& p : mesh.positions) reach = std::max(reach, p.cast<double>().norm());
-      moving.radius = std::max(moving.radius, chain + reach);
+        for (const Eigen::Vector3f& p : mesh.positions) {
+          // Body 1's own points are measured from c itself (joint 1's motion keeps that
+          // distance); later bodies' from their frame's origin.
+          const Eigen::Vector3d v = p.cast<double>();
+          reach = std::max(reach, k == 1 ? (v - c).norm() + chain : v.norm());
+        }
+      moving.radius = std::max(moving.radius, k == 1 ? reach : chain + reach);
       any_moving = true;
     }
   }

@@ -4,12 +4,14 @@
 // The camera must not move during the run, and the bodies must never leave the picture.
 //
 // The bound is a sphere in the viewer frame around the reachable workspace of the joint
-// chain: with O the origin of joint 1's frame, every point v (mm, in body k's frame) lies
-// within |t_2| + ... + |t_k| + |v| of O, where t_j is joint j's offset translation,
-// because rotations keep lengths; a prismatic joint adds its travel, |q_j| <= its
-// `maximum`.  The base (body 0) does not move and adds its own box.  The sphere holds
-// every pose the joints can take, so it is larger than any single motion needs; the
-// render command's camera options (--distance, --target, ...) frame tighter views.
+// chain.  Its centre c is on joint 1's axis, level with joint 2's origin (a revolute
+// joint 1 turns everything after it about that axis, which keeps every distance from
+// c); every point v (mm, in body k's frame) lies within |t_2 - c| + |t_3| + ... + |t_k|
+// + |v| of c, t_j being joint j's offset translation, because rotations keep lengths;
+// a prismatic joint adds its travel, |q_j| <= its `maximum` (a prismatic joint 1 puts
+// c at joint 1's origin).  The base (body 0) does not move and adds its own box.  The
+// sphere holds every pose the joints can take, so it is larger than any one motion
+// needs; the camera options (--distance, --target, ...) frame tighter views.
 
 #include <string>
 #include <vector>

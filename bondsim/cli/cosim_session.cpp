@@ -1,0 +1,110 @@
+#include "bondsim/cli/cosim_session.h"
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <iostream>
+
+#include "bondsim/dae/diagnostic.h"
+#include "ipc/session/endpoint.h"
+
+namespace bondsim::cli {
+
+namespace {
+
+// A visualizer we start loads its scene (meshes) before it serves; it is watched
+// meanwhile, so a failure to start is reported at once, not after this.
+constexpr std::chrono::seconds kStartupTimeout{30};
+// After BYE it finishes its frames; beyond this it is stopped.
+constexpr std::chrono::seconds kExitTimeout{60};
+
+std::chrono::milliseconds millis(double s) { return std::chrono::milliseconds(static_cast<long long>(s * 1000.0)); }
+
+}  // namespace
+
+CosimSession::CosimSession(const CosimArgs& args, const std::string& model_file, const dae::CompiledDae& model,
+                           const solve::SolverOptions& options)
+    : args_(args), model_(model) {
+  if (!args.wanted()) return;
+  const dae::IndexOneDae& m = model.dae();
+  if (!m.ipc)
+    throw dae::ModelError(dae::SourceLoc{model_file, 0, 0},
+                          "found no ipc block in model " + m.name + ", expected one for " +
+                              (args.visual_given ? "--visual" : "--with-visual") +
+                              " (the signals to send and receive; docs/modelling-language.md)");
+  sinks::IpcExchangeSettings s;
+  s.mode = args.exchange == "streaming" ? sinks::ExchangeMode::Streaming : sinks::ExchangeMode::LockStep;
+  s.on_loss = args.on_loss == "continue" ? sinks::OnVisualLoss::Continue : sinks::OnVisualLoss::Stop;
+  s.reply_timeout = millis(args.timeout_s);
+  s.connect_timeout = millis(args.timeout_s);
+  s.window = args.window;
+  s.output_interval = options.output_interval;
+  if (!args.with_visual.empty()) {
+    const std::string pipe = unique_pipe_name();
+    std::vector<std::string> argv{"serve", args.with_visual, "--pipe", pipe};
+    if (!args.frames.empty()) argv.insert(argv.end(), {"--frames", args.frames, "--fps", std::to_string(args.fps)});
+    if (!args.size.empty()) argv.insert(argv.end(), {"--size", args.size});
+    argv.insert(argv.end(), args.visual_options.begin(), args.visual_options.end());
+    process_ = std::make_unique<VisualProcess>(find_visual_executable(), argv);
+    std::cerr << "bondsim: started bondsim-visual (pid " << process_->pid() << ") on pipe '" << pipe << "'"
+              << std::endl;
+    s.endpoint = ipc::parse_endpoint(pipe);
+    s.connect_timeout = std::max(s.connect_timeout, std::chrono::milliseconds(kStartupTimeout));
+    s.peer_alive = [this] { return process_->running(); };
+  } else {
+    std::string where = args.visual;
+    if (where.empty()) where = m.ipc->server.empty() ? m.name : m.ipc->server;
+    s.endpoint = ipc::parse_endpoint(where);
+  }
+  try {
+    exchange_ = std::make_unique<sinks::IpcExchange>(m, std::move(s));
+  } catch (const std::exception& e) {
+    if (process_ && process_->wait_for(std::chrono::milliseconds(500)))
+      throw std::runtime_error(std::string(e.what()) + " (" + started_text() + ")");
+    throw;
+  }
+  std::cerr << "bondsim: exchanging with " << exchange_->peer() << " (" << args.exchange << ")" << std::endl;
+}
+
+CosimSession::~CosimSession() = default;
+
+std::string CosimSession::started_text() const {
+  if (!process_) return "";
+  const auto st = process_->status();
+  return "bondsim-visual (pid " + std::to_string(process_->pid()) + ") " +
+         (st ? VisualProcess::describe(*st) : std::string("is still running"));
+}
+
+solve::Observer& CosimSession::rows(solve::Observer& sink) {
+  if (!model_.dae().ipc) return sink;
+  rows_ = std::make_unique<sinks::ReceivedColumns>(sink, sinks::ReceivedColumns::columns_of(model_.dae()),
+                                                   exchange_.get());
+  return *rows_;
+}
+
+solve::RunOutcome CosimSession::after_loss(const sinks::VisualLost& lost) {
+  solve::RunOutcome out;
+  out.end = solve::RunEnd::Failed;
+  out.t_reached = lost.t();
+  out.message = lost.what();
+  // A visualizer we started has usually died by now: say how.
+  if (process_ && process_->wait_for(std::chrono::milliseconds(200))) out.message += " (" + started_text() + ")";
+  if (rows_) rows_->end(out.end, out.t_reached);
+  return out;
+}
+
+bool CosimSession::finish() {
+  if (!process_) return true;
+  if (!process_->wait_for(kExitTimeout)) {
+    std::cerr << "bondsim: error: bondsim-visual (pid " << process_->pid() << ") did not exit within "
+              << kExitTimeout.count() << " s of the session's end; stopping it" << std::endl;
+    return false;  // the destructor stops it
+  }
+  const int st = *process_->status();
+  const bool ok = WIFEXITED(st) && WEXITSTATUS(st) == 0;
+  const bool tolerated = exchange_ && exchange_->lost() && args_.on_loss == "continue";
+  std::cerr << "bondsim: " << (ok || tolerated ? "" : "error: ") << started_text() << std::endl;
+  return ok || tolerated;
+}
+
+}  // namespace bondsim::cli
