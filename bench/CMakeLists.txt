@@ -2,3 +2,4 @@
 add_subdirectory(render)
 add_subdirectory(ipc)
 add_subdirectory(multibody)
+add_subdirectory(engine)

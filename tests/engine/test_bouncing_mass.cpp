@@ -30,6 +30,9 @@ TEST(BouncingMass, ContactTimesMatchTheAnalyticOnes) {
   EXPECT_NEAR(r.rec.events[2].first, t3, 1e-8);
   EXPECT_NEAR(r.rec.events[3].first, t4, 1e-8);
   EXPECT_NE(r.rec.events[0].second.find("became true"), std::string::npos);
+  // The event names the relation where the model wrote it (the ground's C element).
+  EXPECT_NE(r.rec.events[0].second.find("bouncing_mass.bgm:12:3: (height.q < 0)"), std::string::npos)
+      << r.rec.events[0].second;
   EXPECT_NE(r.rec.events[1].second.find("became false"), std::string::npos);
   // Energy m g x + m v^2 / 2 (+ k x^2 / 2 in contact) is conserved: no damping.
   double worst = 0;
