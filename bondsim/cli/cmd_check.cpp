@@ -37,7 +37,8 @@ int check_command(const ModelArgs& a) {
   for (const auto& u : d.unknowns) states += u.differential ? 1 : 0;
   o << "model " << d.name << "\n";
   o << "  model equations: " << sys.eqs.size() << ", unknowns: " << sys.vars.size()
-    << ", aliases eliminated: " << d.stats.aliases << "\n";
+    << ", aliases eliminated: " << d.stats.aliases
+    << ", explicit unknowns substituted: " << d.stats.explicit_eliminated << "\n";
   o << "  solved system: " << d.equations.size() << " equations, " << states << " states, "
     << d.unknowns.size() - states << " algebraic unknowns, " << model.jacobian_entries().size()
     << " Jacobian nonzeros\n";
@@ -65,7 +66,7 @@ int check_command(const ModelArgs& a) {
     o << "event relations:\n";
     for (const auto& r : model.relations()) o << "  " << d.text(r.node) << loc(r.where) << "\n";
   }
-  o << "aliases:\n";
+  o << "eliminated unknowns (aliases, then explicit ones):\n";
   for (const auto& s : d.aliases) o << "  " << s << "\n";
   o << "outputs:\n";
   for (const auto& out : d.outputs) o << "  " << out.column << " = " << d.text(out.value) << "\n";

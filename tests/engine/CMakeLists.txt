@@ -27,7 +27,9 @@ target_compile_definitions(test_engine_cli PRIVATE
   BONDSIM_EXE="$<TARGET_FILE:bondsim>")
 add_dependencies(test_engine_cli bondsim)
 bondsim_defaults(test_engine_cli)
-gtest_discover_tests(test_engine_cli DISCOVERY_TIMEOUT 60)
+# `bondsim plot` loads PLplot's cairo driver: same suppressions as test_engine_io.
+gtest_discover_tests(test_engine_cli DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 
 # Result sinks and plots.
 add_executable(test_engine_io

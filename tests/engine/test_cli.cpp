@@ -97,3 +97,18 @@ TEST(Cli, StructurallySingularModelNamesItsEquations) {
     EXPECT_NE(f.err.find("expected one equation for each unknown"), std::string::npos) << f.err;
   }
 }
+
+TEST(Cli, PlotDrawsColumnsOfARunAndNamesMissingOnes) {
+  const auto csv = scratch_dir() / "plot_run.csv";
+  const auto png = scratch_dir() / "plot_run.png";
+  ASSERT_EQ(run({kExe, "run", model("bouncing_mass.bgm"), "--out", csv.string()}, "plot_run").exit_code, 0);
+  const Finished f = run({kExe, "plot", csv.string(), "x_m", "v_mps", "--out", png.string()}, "plot_png");
+  ASSERT_EQ(f.exit_code, 0) << f.err;
+  const std::string bytes = slurp(png);
+  ASSERT_GT(bytes.size(), 1000u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  const Finished bad = run({kExe, "plot", csv.string(), "y_m", "--out", png.string()}, "plot_bad");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("no column 'y_m', expected one of: t_s, x_m, v_mps, F_ground_N"), std::string::npos)
+      << bad.err;
+}
