@@ -40,7 +40,8 @@ CosimSession::CosimSession(const CosimArgs& args, const std::string& model_file,
   s.window = args.window;
   s.output_interval = options.output_interval;
   if (!args.with_visual.empty()) {
-    const std::string pipe = unique_pipe_name();
+    pipe_ = unique_pipe_name();
+    const std::string& pipe = pipe_;
     std::vector<std::string> argv{"serve", args.with_visual, "--pipe", pipe};
     if (!args.frames.empty()) argv.insert(argv.end(), {"--frames", args.frames, "--fps", std::to_string(args.fps)});
     if (!args.size.empty()) argv.insert(argv.end(), {"--size", args.size});
@@ -66,7 +67,14 @@ CosimSession::CosimSession(const CosimArgs& args, const std::string& model_file,
   std::cerr << "bondsim: exchanging with " << exchange_->peer() << " (" << args.exchange << ")" << std::endl;
 }
 
-CosimSession::~CosimSession() = default;
+CosimSession::~CosimSession() {
+  if (!process_) return;
+  rows_.reset();
+  exchange_.reset();  // a visualizer still serving sees the end of the stream
+  process_.reset();   // stopped if it is still running, and reaped
+  // One killed by SIGKILL could not remove its FIFOs: they are ours to remove.
+  remove_dead_server_pipe(pipe_);
+}
 
 std::string CosimSession::started_text() const {
   if (!process_) return "";
@@ -88,7 +96,10 @@ solve::RunOutcome CosimSession::after_loss(const sinks::VisualLost& lost) {
   out.t_reached = lost.t();
   out.message = lost.what();
   // A visualizer we started has usually died by now: say how.
-  if (process_ && process_->wait_for(std::chrono::milliseconds(200))) out.message += " (" + started_text() + ")";
+  if (process_ && process_->wait_for(std::chrono::milliseconds(200))) {
+    out.message += " (" + started_text() + ")";
+    loss_reported_ = true;
+  }
   if (rows_) rows_->end(out.end, out.t_reached);
   return out;
 }
@@ -101,9 +112,10 @@ bool CosimSession::finish() {
     return false;  // the destructor stops it
   }
   const int st = *process_->status();
+  if (loss_reported_) return false;
   const bool ok = WIFEXITED(st) && WEXITSTATUS(st) == 0;
   const bool tolerated = exchange_ && exchange_->lost() && args_.on_loss == "continue";
-  std::cerr << "bondsim: " << (ok || tolerated ? "" : "error: ") << started_text() << std::endl;
+  std::cerr << "bondsim: " << (ok ? "" : tolerated ? "warning: " : "error: ") << started_text() << std::endl;
   return ok || tolerated;
 }
 

@@ -45,6 +45,8 @@ class CosimSession {
 
   const CosimArgs& args_;
   const dae::CompiledDae& model_;
+  std::string pipe_;  // of a visualizer we started
+  bool loss_reported_ = false;  // after_loss() named how the visualizer ended
   std::unique_ptr<VisualProcess> process_;
   std::unique_ptr<sinks::IpcExchange> exchange_;
   std::unique_ptr<sinks::ReceivedColumns> rows_;

@@ -1,6 +1,9 @@
 #include "bondsim/cli/visual_process.h"
 
+#include <fcntl.h>
 #include <spawn.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,6 +15,8 @@
 #include <filesystem>
 #include <stdexcept>
 #include <thread>
+
+#include "ipc/fifo/fifo_dir.h"
 
 extern char** environ;
 
@@ -65,6 +70,24 @@ std::string find_visual_executable() {
 std::string unique_pipe_name() {
   static std::atomic<unsigned> counter{0};
   return "bondsim-" + std::to_string(::getpid()) + "-" + std::to_string(counter.fetch_add(1));
+}
+
+bool remove_dead_server_pipe(const std::string& pipe) {
+  const ipc::FifoPaths p = ipc::fifo_paths(pipe, "");
+  const int lock = ::open(p.lock.c_str(), O_RDWR | O_NOFOLLOW | O_CLOEXEC);
+  if (lock < 0) return false;  // nothing left (or not ours to open)
+  const bool free = ::flock(lock, LOCK_EX | LOCK_NB) == 0;
+  bool removed = false;
+  if (free) {
+    for (const std::string& path : {p.c2s, p.s2c, p.c2s + ".next", p.s2c + ".next", p.client_lock, p.lock}) {
+      struct stat st;
+      if (::lstat(path.c_str(), &st) != 0 || st.st_uid != ::geteuid()) continue;
+      if (!S_ISFIFO(st.st_mode) && !S_ISREG(st.st_mode)) continue;
+      removed = ::unlink(path.c_str()) == 0 || removed;
+    }
+  }
+  ::close(lock);
+  return removed;
 }
 
 VisualProcess::VisualProcess(const std::string& exe, const std::vector<std::string>& args) {

@@ -22,6 +22,11 @@ std::string find_visual_executable();
 // A pipe name of our own for this run: "bondsim-PID-N".
 std::string unique_pipe_name();
 
+// After our visualizer died without cleaning up (SIGKILL): removes the FIFO pair and
+// lock files it left for `pipe` (only FIFOs and regular files of ours, and only if no
+// process holds the name's lock).  Returns whether anything was removed.
+bool remove_dead_server_pipe(const std::string& pipe);
+
 class VisualProcess {
  public:
   // Starts `exe` with `args` (argv[1..]).  Throws std::runtime_error if it cannot.

@@ -50,21 +50,27 @@ void IpcExchange::connect() {
   options.reply_timeout = settings_.reply_timeout;
   options.window = settings_.window;
   options.software = "bondsim (" + std::string(settings_.mode == ExchangeMode::LockStep ? "lock-step" : "streaming") + ")";
-  const Clock::time_point deadline = Clock::now() + settings_.connect_timeout;
-  for (;;) {
+  if (!settings_.peer_alive) {
+    options.connect_timeout = settings_.connect_timeout;
+    client_.emplace(ipc::Client::connect(settings_.endpoint, options));
+  } else {
     // A visualizer we started is watched while it gets ready: connect in short slices.
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-    options.connect_timeout = settings_.peer_alive ? std::min(left, std::chrono::milliseconds(250)) : left;
-    if (options.connect_timeout.count() < 1) options.connect_timeout = std::chrono::milliseconds(1);
-    try {
-      client_.emplace(ipc::Client::connect(settings_.endpoint, options));
-      break;
-    } catch (const ipc::Error& e) {
-      if (e.kind() != ipc::Error::Kind::ConnectFailed) throw;
-      if (settings_.peer_alive && !settings_.peer_alive())
-        throw ipc::Error(ipc::Error::Kind::ConnectFailed,
-                         "the visualizer exited before it served " + settings_.endpoint.text());
-      if (Clock::now() >= deadline) throw;
+    const Clock::time_point deadline = Clock::now() + settings_.connect_timeout;
+    options.connect_timeout = std::chrono::milliseconds(250);
+    for (;;) {
+      try {
+        client_.emplace(ipc::Client::connect(settings_.endpoint, options));
+        break;
+      } catch (const ipc::Error& e) {
+        if (e.kind() != ipc::Error::Kind::ConnectFailed) throw;
+        if (!settings_.peer_alive())
+          throw ipc::Error(ipc::Error::Kind::ConnectFailed,
+                           "the visualizer exited before it served " + settings_.endpoint.text());
+        if (Clock::now() >= deadline)
+          throw ipc::Error(ipc::Error::Kind::ConnectFailed,
+                           "the visualizer did not serve " + settings_.endpoint.text() + " within " +
+                               std::to_string(settings_.connect_timeout.count() / 1000) + " s: " + e.what());
+      }
     }
   }
   for (const std::string& p : layout_.probes) probe_slot_.push_back(client_->probe_index(p));
@@ -141,8 +147,7 @@ bool IpcExchange::exchange(double t, std::span<const double> sends, std::span<do
 
 void IpcExchange::lose(const ipc::Error& e, double t) {
   lost_ = true;
-  loss_message_ = "lost the visualizer (" + (peer_.empty() ? settings_.endpoint.text() : peer_) + ") at t = " +
-                  seconds(t) + " s: " + e.what();
+  loss_message_ = "lost the visualizer at t = " + seconds(t) + " s: " + e.what();
   for (Entry& entry : entries_)
     if (entry.values.empty()) entry.values.assign(layout_.receives.size(), kNaN);
   client_.reset();  // closes our ends (a failed client says nothing more)

@@ -83,8 +83,11 @@ int serve(const ServeCommandOptions& o) {
     return 1;
   }
   if (!last_ok) {
-    std::cerr << "bondsim-visual serve: error: the co-simulation did not end with BYE ("
-              << ipc::end_name(end.end) << "): " << end.message << '\n';
+    if (end.ok())
+      std::cerr << "bondsim-visual serve: error: not every frame was written (see above)\n";
+    else
+      std::cerr << "bondsim-visual serve: error: the session ended without BYE (" << ipc::end_name(end.end)
+                << "), see above\n";
     return 1;
   }
   return 0;
