@@ -159,6 +159,29 @@ TEST(CosimFaults, DynamicsKilledAPersistentVisualizerServesTheNextClient) {
   EXPECT_TRUE(serve->wait(milliseconds(10000)));
 }
 
+// Ctrl-C reaches only the dynamics (the visualizer has a process group of its own): the
+// run stops at a clean point and ends the session with BYE, so the visualizer finishes
+// its frames and exits 0.
+TEST(CosimFaults, InterruptedRunEndsTheSessionCleanly) {
+  ct::TempDir d;
+  std::vector<std::string> args = kLongIrbRun;
+  args.insert(args.end(), {"--with-visual", kIrbScript, "--frames", d / "frames", "--size", "32x24", "--out",
+                           d / "r.csv"});
+  auto run = ct::start_bondsim(d, "run", args);
+  ASSERT_TRUE(run->wait_for_output("wall", milliseconds(60000), true)) << run->err();
+  run->kill(SIGINT);
+  EXPECT_EQ(run->exit_code(milliseconds(60000)), 128 + SIGINT) << run->err();
+  const std::string err = run->err();
+  EXPECT_NE(err.find("said BYE after "), std::string::npos) << err;
+  EXPECT_NE(err.find("exited with status 0"), std::string::npos) << err;
+  EXPECT_NE(err.find("bondsim: interrupted by SIGINT at t = "), std::string::npos) << err;
+  const auto t = bondsim::plot::read_csv(d / "r.csv");
+  check_rows(t, t.rows());
+  // The frames of [0, t_last): one per 40 ms of the rows written.
+  const double t_last = t.columns[0].back();
+  EXPECT_EQ(ct::count_frames(d / "frames"), static_cast<std::size_t>(std::ceil(t_last * 25.0 - 1e-9)));
+}
+
 TEST(CosimFaults, AVisualizerThatStopsAnsweringTimesOut) {
   ct::TempDir d;
   const std::string pipe = ct::unique_pipe("silent");
