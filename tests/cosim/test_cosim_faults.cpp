@@ -89,6 +89,28 @@ TEST(CosimFaults, VisualizerKilledStopsTheRunWithEveryRowWritten) {
   EXPECT_FALSE(pipe_files_left(err)) << "the dead visualizer's FIFOs are left behind";
 }
 
+// Streaming: the rows whose replies were still in flight (at most the window) are
+// written too, with NaN received columns.
+TEST(CosimFaults, VisualizerKilledInStreamingModeStopsTheRun) {
+  ct::TempDir d;
+  std::vector<std::string> args = kLongIrbRun;
+  args.insert(args.end(), {"--with-visual", kIrbScript, "--exchange", "streaming", "--window", "32",
+                           "--visual-timeout", "60", "--out", d / "r.csv"});
+  auto run = ct::start_bondsim(d, "run", args);
+  ASSERT_TRUE(run->wait_for_output("wall", milliseconds(60000), true)) << run->err();
+  ::kill(visualizer_pid(run->err()), SIGKILL);
+  EXPECT_EQ(run->exit_code(milliseconds(30000)), 1) << run->err();
+  EXPECT_NE(run->err().find("error: lost the visualizer at t = "), std::string::npos) << run->err();
+  const auto t = bondsim::plot::read_csv(d / "r.csv");
+  const std::size_t px = ct::column(t, "Point1_x_mm");
+  std::size_t finite = 0;
+  while (finite < t.rows() && std::isfinite(t.columns[px][finite])) ++finite;
+  check_rows(t, finite);
+  EXPECT_GT(finite, 0u);
+  EXPECT_LE(t.rows() - finite, 32u);  // unanswered: at most the window
+  for (std::size_t r = finite; r < t.rows(); ++r) EXPECT_TRUE(std::isnan(t.columns[px][r])) << "row " << r;
+}
+
 TEST(CosimFaults, VisualizerKilledAndTheRunContinues) {
   ct::TempDir d;
   auto run = ct::start_bondsim(d, "run",
