@@ -37,7 +37,7 @@ bv::Trajectory grid(double dt, std::size_t steps, std::size_t joints) {
 
 }  // namespace
 
-TEST(FrameSchedule, TwentyFiveSecondsAtTwentyFiveFpsGive625Frames) {
+TEST(CosimFrameSchedule, TwentyFiveSecondsAtTwentyFiveFpsGive625Frames) {
   const auto frames = schedule(grid(0.001, 25000, 6), 25.0);
   ASSERT_EQ(frames.size(), 625u);  // [0, 25) s: frame 625 would show t = 25 s, the run's end instant
   for (std::size_t k = 0; k < frames.size(); ++k) {
@@ -46,7 +46,7 @@ TEST(FrameSchedule, TwentyFiveSecondsAtTwentyFiveFpsGive625Frames) {
   }
 }
 
-TEST(FrameSchedule, OneFramePerPeriodNotPerExchange) {
+TEST(CosimFrameSchedule, OneFramePerPeriodNotPerExchange) {
   // Exchanges every 1 ms for 1 s at 10 fps: 10 frames, not 1001.
   EXPECT_EQ(schedule(grid(0.001, 1000, 1), 10.0).size(), 10u);
   // Exchanges coarser than frames (every 0.1 s at 25 fps): several frames per exchange.
@@ -55,7 +55,7 @@ TEST(FrameSchedule, OneFramePerPeriodNotPerExchange) {
   EXPECT_EQ(schedule(grid(0.001, 130, 1), 25.0).size(), 4u);  // 0, 0.04, 0.08, 0.12 < 0.13
 }
 
-TEST(FrameSchedule, ValuesEqualTheTrajectoryInterpolationBitForBit) {
+TEST(CosimFrameSchedule, ValuesEqualTheTrajectoryInterpolationBitForBit) {
   // Irregular sample times (as around events), and exchanges coarser than frames.
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> step(1e-4, 0.09), value(-3.0, 3.0);
@@ -75,7 +75,7 @@ TEST(FrameSchedule, ValuesEqualTheTrajectoryInterpolationBitForBit) {
   }
 }
 
-TEST(FrameSchedule, FirstValuesHeldBeforeTheFirstState) {
+TEST(CosimFrameSchedule, FirstValuesHeldBeforeTheFirstState) {
   bv::FrameSchedule s(10.0);
   std::vector<bv::ScheduledFrame> due;
   const std::vector<double> a{1.0}, b{2.0};
@@ -86,7 +86,7 @@ TEST(FrameSchedule, FirstValuesHeldBeforeTheFirstState) {
   EXPECT_NEAR(due[3].q[0], 1.5, 1e-12);  // halfway, up to the rounding of 0.3 - 0.25
 }
 
-TEST(FrameSchedule, RejectsTimeGoingBackAndChangingWidth) {
+TEST(CosimFrameSchedule, RejectsTimeGoingBackAndChangingWidth) {
   bv::FrameSchedule s(25.0);
   std::vector<bv::ScheduledFrame> due;
   const std::vector<double> one{0.0}, two{0.0, 0.0};

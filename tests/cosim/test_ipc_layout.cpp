@@ -22,7 +22,7 @@ bondsim::dae::IndexOneDae load(const std::string& name) {
 
 }  // namespace
 
-TEST(IpcLayout, SignalsProbesAndAxesFromTheNames) {
+TEST(CosimIpcLayout, SignalsProbesAndAxesFromTheNames) {
   const auto model = load("spring_ipc.bgm");
   const bs::IpcLayout l = bs::ipc_layout(model);
   ASSERT_EQ(l.signals.size(), 1u);
@@ -41,7 +41,7 @@ TEST(IpcLayout, SignalsProbesAndAxesFromTheNames) {
   EXPECT_EQ(model.inputs[l.receives[1].input].name, "Tip_z_mm");
 }
 
-TEST(IpcLayout, TheModelsOfThePaper) {
+TEST(CosimIpcLayout, TheModelsOfThePaper) {
   bondsim::multibody::register_multibody_builtins(bondsim::graph::builtin_registry());  // mesh_volume, ...
   for (const char* file : {"models/abb_irb1600.bgm", "models/impact_pendulum.bgm"}) {
     const auto m = bondsim::graph::load_model(std::string(BONDSIM_SOURCE_DIR) + "/" + file, {});
@@ -60,14 +60,14 @@ TEST(IpcLayout, TheModelsOfThePaper) {
   }
 }
 
-TEST(IpcLayout, InputsReadByEquations) {
+TEST(CosimIpcLayout, InputsReadByEquations) {
   const auto model = load("input_in_equation.bgm");
   const std::vector<bool> read = bs::inputs_read_by_equations(model);
   ASSERT_EQ(read.size(), 1u);
   EXPECT_TRUE(read[0]);
 }
 
-TEST(IpcLayout, LocatedErrorsForNamesThatDoNotFit) {
+TEST(CosimIpcLayout, LocatedErrorsForNamesThatDoNotFit) {
   try {
     (void)bs::ipc_layout(load("bad_send.bgm"));
     FAIL() << "expected an error";

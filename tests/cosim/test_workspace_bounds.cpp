@@ -61,7 +61,7 @@ std::vector<bv::Pose> sample_poses(const bv::Scene& scene, int random_count) {
 
 }  // namespace
 
-TEST(WorkspaceBounds, Irb1600EveryReachablePoseIsInside) {
+TEST(CosimWorkspaceBounds, Irb1600EveryReachablePoseIsInside) {
   const bv::Scene scene = bv::load_scene(script("abb_irb1600_12.scn"));
   const bv::WorkspaceBounds w = bv::reachable_workspace(scene);
   EXPECT_TRUE(w.warnings.empty());
@@ -74,7 +74,7 @@ TEST(WorkspaceBounds, Irb1600EveryReachablePoseIsInside) {
   EXPECT_LT(w.sphere.radius, 1.4 * far);
 }
 
-TEST(WorkspaceBounds, PendulumEveryAngleIsInside) {
+TEST(CosimWorkspaceBounds, PendulumEveryAngleIsInside) {
   for (const char* name : {"impact_pendulum_v1.scn", "impact_pendulum_v2.scn"}) {
     const bv::Scene scene = bv::load_scene(script(name));
     const bv::WorkspaceBounds w = bv::reachable_workspace(scene);
@@ -86,7 +86,7 @@ TEST(WorkspaceBounds, PendulumEveryAngleIsInside) {
   }
 }
 
-TEST(WorkspaceBounds, EnclosingSphereHoldsBoth) {
+TEST(CosimWorkspaceBounds, EnclosingSphereHoldsBoth) {
   const bv::Sphere a{Eigen::Vector3d(0, 0, 0), 1.0}, b{Eigen::Vector3d(3, 0, 0), 0.5};
   const bv::Sphere s = bv::enclosing_sphere(a, b);
   EXPECT_NEAR(s.radius, 2.25, 1e-12);  // from -1 to 3.5
