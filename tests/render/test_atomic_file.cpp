@@ -101,7 +101,8 @@ TEST_F(AtomicFile, AProcessKilledWhileWritingNeverLeavesAPartialFinalFile) {
     }
   }
   // Wait until at least one file is complete, then kill mid-way through a later one.
-  for (int i = 0; i < 2000 && !fs::exists(target); ++i) ::usleep(1000);
+  // (Up to 30 s for the first file: a loaded machine or a sanitizer build is slow.)
+  for (int i = 0; i < 30000 && !fs::exists(target); ++i) ::usleep(1000);
   ::usleep(20000);
   ::kill(child, SIGKILL);
   int status = 0;

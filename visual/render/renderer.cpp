@@ -100,7 +100,7 @@ Renderer::Renderer(const Scene& scene, RenderOptions options) {
   if (s.options.show_floor_grid) upload_grid(s, s.options.floor_grid);
   make_framebuffers(s);
 
-  // The projection flips y (renderer.cpp, render_into), so GL's bottom row holds the
+  // The projection flips y (render_into), so GL's bottom row holds the
   // image's top row and glReadPixels yields rows top first with no copy; the flip
   // mirrors the winding, hence clockwise front faces.
   glFrontFace(GL_CW);
