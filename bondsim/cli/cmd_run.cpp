@@ -30,6 +30,7 @@ struct RunArgs {
   std::size_t sparse_threshold = solve::SolverOptions{}.sparse_threshold;
   std::string error_test = "states";
   std::string newton_rate = "step";
+  bool stop_at_outputs = false;
   CosimArgs cosim;
 };
 
@@ -46,6 +47,7 @@ int run_command(const RunArgs& a) {
   if (a.linear == "klu") opt.linear_solver = solve::LinearSolverKind::Sparse;
   opt.suppress_algebraic = a.error_test == "states";
   opt.fresh_newton_rate = a.newton_rate == "step";
+  opt.stop_at_outputs = a.stop_at_outputs;
 
   // Connected (and the visualizer started) before the CSV is created: a failure here
   // leaves an earlier results file as it was.
@@ -108,6 +110,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
   sub->add_option("--newton-rate", a->newton_rate,
                   "Newton convergence rate: estimated in each step, or carried over as IDA does")
       ->check(CLI::IsMember({"step", "ida"}));
+  sub->add_flag("--stop-at-outputs", a->stop_at_outputs,
+               "end an IDA step at every row, so rows satisfy the equations to the Newton "
+               "tolerance (default: rows between steps are interpolated)");
   add_cosim_options(*sub, a->cosim);
   sub->callback([a, &exit_code] { exit_code = run_command(*a); });
 }

@@ -28,6 +28,12 @@ struct SolverOptions {
   // carry it over from earlier steps as IDA's default test does (false).  See
   // ida_integrator.cpp, IdaIntegrator::newton_converged.
   bool fresh_newton_rate = true;
+  // Stop IDA at every output time, so each row is a converged step that satisfies the
+  // equations to the Newton tolerance.  Off by default: rows between steps are then read
+  // from the step's interpolating polynomial, whose derivative (what eliminated
+  // algebraic unknowns such as m·der(v) are computed from) is one order less accurate
+  // than its value.  On costs at least one step per row.
+  bool stop_at_outputs = false;
   int max_event_iterations = 20;
   long max_steps_per_output = 200000;
   // Polled during the run (every residual evaluation): non-zero stops it cleanly.

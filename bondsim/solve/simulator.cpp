@@ -288,9 +288,11 @@ struct Simulator::Impl {
         }
         // One IDA step, never past the end or the next exchange (inputs may change there),
         // unless the exchange cannot change what the equations read (then it is
-        // interpolated inside the step, like a row).
+        // interpolated inside the step, like a row); nor past the next row when rows are
+        // to be converged steps (stop_at_outputs).
         const bool stop_at_exchange = exchange && exchange->affects_solution();
-        const double t_stop = stop_at_exchange ? std::min(opt.t_end, next_exchange()) : opt.t_end;
+        double t_stop = stop_at_exchange ? std::min(opt.t_end, next_exchange()) : opt.t_end;
+        if (opt.stop_at_outputs) t_stop = std::min(t_stop, next_output());
         ida->set_stop_time(t_stop);
         double tret = t_stop;
         // tout only sets IDA's first step size: the next row's time, not the end (and not

@@ -26,7 +26,8 @@ inline std::string model_path(const std::string& name) {
   return std::string(BONDSIM_ENGINE_MODELS) + "/" + name;
 }
 
-inline EngineRun run_model(const std::string& name) {
+// `stop_at_outputs`: every row a converged IDA step (SolverOptions::stop_at_outputs).
+inline EngineRun run_model(const std::string& name, bool stop_at_outputs = false) {
   const graph::LoadedModel lm = graph::load_model(model_path(name), {});
   const dae::CompiledDae model(dae::analyse(lm.system));
   const dae::RunDefaults& d = model.dae().defaults;
@@ -36,6 +37,7 @@ inline EngineRun run_model(const std::string& name) {
   opt.rtol = d.rtol.value_or(1e-6);
   opt.atol = d.atol.value_or(1e-8);
   if (d.max_step) opt.max_step = d.max_step;
+  opt.stop_at_outputs = stop_at_outputs;
   solve::Simulator sim(model, opt);
   EngineRun r;
   sim.add_observer(r.rec);
