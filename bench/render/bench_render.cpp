@@ -1,6 +1,6 @@
 // Frames per second of the renderer on the Table 4 robot along Eq. 3 (625 frames at
-// 25 fps = 25 s), 640x480: render only and render + PNG, with and without
-// anti-aliasing, plus ablations (PNG on the render thread; no back-face culling;
+// 25 fps = 25 s), 640x480: render only and render + PNG, with 4x MSAA, with the
+// post-process anti-aliasing (fxaa) and without anti-aliasing, plus ablations (PNG on the render thread; no back-face culling;
 // per-pixel lighting).
 // Each mode is run --repeats times; the table shows medians.  --export DIR writes the
 // same scene, poses and camera for the VTK baseline (vtk_baseline.py); run.sh runs both.
@@ -44,7 +44,8 @@ enum class Png { None, WriterThreads, SameThread };
 
 struct Mode {
   std::string name;
-  int samples;
+  bv::AntiAliasing aa;
+  int samples;  // with Multisample
   Png png;
   bool cull;
   bv::Lighting lighting = bv::Lighting::PerVertex;
@@ -70,6 +71,7 @@ double median(std::vector<double> v) {
 Sample run_mode(const bv::Scene& scene, const std::vector<bv::BodyPoses>& frames, const bv::Camera& camera,
                 const bv::RenderOptions& base, const Mode& mode, const fs::path& out_dir, int encoder_threads) {
   bv::RenderOptions options = base;
+  options.anti_aliasing = mode.aa;
   options.samples = mode.samples;
   options.cull_back_faces = mode.cull;
   options.lighting = mode.lighting;
@@ -158,15 +160,19 @@ int main(int argc, char** argv) {
     if (!export_dir.empty()) bondsim::bench::export_for_vtk(export_dir, scene, frames, camera, base);
     fs::create_directories(out_dir);
 
+    constexpr auto none = bv::AntiAliasing::None, fxaa = bv::AntiAliasing::PostProcess,
+                   msaa = bv::AntiAliasing::Multisample;
     const std::vector<Mode> modes = {
-        {"render, 4x AA", 4, Png::None, true},
-        {"render, no AA", 1, Png::None, true},
-        {"render+PNG, 4x AA", 4, Png::WriterThreads, true},
-        {"render+PNG, no AA", 1, Png::WriterThreads, true},
-        {"render+PNG same thread, 4x AA", 4, Png::SameThread, true},
-        {"render, 4x AA, no culling", 4, Png::None, false},
-        {"render, no AA, no culling", 1, Png::None, false},
-        {"render, no AA, per-pixel lighting", 1, Png::None, true, bv::Lighting::PerPixel},
+        {"render, 4x AA", msaa, 4, Png::None, true},
+        {"render, fxaa", fxaa, 1, Png::None, true},
+        {"render, no AA", none, 1, Png::None, true},
+        {"render+PNG, 4x AA", msaa, 4, Png::WriterThreads, true},
+        {"render+PNG, fxaa", fxaa, 1, Png::WriterThreads, true},
+        {"render+PNG, no AA", none, 1, Png::WriterThreads, true},
+        {"render+PNG same thread, 4x AA", msaa, 4, Png::SameThread, true},
+        {"render, 4x AA, no culling", msaa, 4, Png::None, false},
+        {"render, no AA, no culling", none, 1, Png::None, false},
+        {"render, no AA, per-pixel lighting", none, 1, Png::None, true, bv::Lighting::PerPixel},
     };
     const char* lp = std::getenv("LP_NUM_THREADS");
     std::size_t triangles = 0;

@@ -15,7 +15,7 @@ void export_for_vtk(const std::filesystem::path& dir, const visual::Scene& scene
   nlohmann::json j;
   j["width"] = options.width;
   j["height"] = options.height;
-  j["samples"] = options.samples;
+  j["samples"] = visual::multisample_count(options);
   j["cull_back_faces"] = options.cull_back_faces;
   j["background"] = {options.background.x(), options.background.y(), options.background.z()};
   j["camera"] = {{"eye", {camera.eye.x(), camera.eye.y(), camera.eye.z()}},

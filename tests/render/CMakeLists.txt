@@ -14,6 +14,7 @@ bondsim_render_test(test_png_codec)
 bondsim_render_test(test_atomic_file)
 bondsim_render_test(test_frame_writer)
 bondsim_render_test(test_renderer_projection)
+bondsim_render_test(test_post_process_aa)
 bondsim_render_test(test_trajectory_csv)
 bondsim_render_test(test_frame_schedule)
 

@@ -59,17 +59,24 @@ struct Probe {
 
 }  // namespace
 
-class RendererProjection : public ::testing::TestWithParam<std::tuple<int, bv::Lighting>> {};
+// Anti-aliasing modes: none, post-process, 4x multisampling.
+struct AntiAliasingMode {
+  bv::AntiAliasing aa;
+  int samples;
+};
+
+class RendererProjection : public ::testing::TestWithParam<std::tuple<AntiAliasingMode, bv::Lighting>> {};
 
 TEST_P(RendererProjection, BodiesAppearWhereTheirProjectionsFall) {
-  const auto [samples, lighting] = GetParam();
+  const auto [aa, lighting] = GetParam();
   const bv::Scene scene = two_body_scene();
   const double angle = -30.0 * std::numbers::pi / 180.0;  // the bar leans toward +x
   const std::vector<Eigen::Isometry3d> p = poses(angle);
   bv::RenderOptions options;
   options.width = 320;
   options.height = 240;
-  options.samples = samples;
+  options.anti_aliasing = aa.aa;
+  options.samples = aa.samples;
   options.lighting = lighting;
   bv::Renderer renderer(scene, options);
   const bv::Camera camera = oblique_camera(scene, p, options.width, options.height);
@@ -109,7 +116,9 @@ TEST_P(RendererProjection, BodiesAppearWhereTheirProjectionsFall) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AntiAliasingAndLighting, RendererProjection,
-                         ::testing::Combine(::testing::Values(1, 4),
+                         ::testing::Combine(::testing::Values(AntiAliasingMode{bv::AntiAliasing::None, 1},
+                                                              AntiAliasingMode{bv::AntiAliasing::PostProcess, 1},
+                                                              AntiAliasingMode{bv::AntiAliasing::Multisample, 4}),
                                             ::testing::Values(bv::Lighting::PerVertex, bv::Lighting::PerPixel)));
 
 TEST(Renderer, EachBodyCoversItsProjectedSilhouette) {
@@ -223,6 +232,7 @@ TEST(Renderer, RejectsWrongPoseCountAndBadOptions) {
   bad.width = 0;
   EXPECT_THROW(bv::Renderer(scene, bad), std::invalid_argument);
   bad = options;
+  bad.anti_aliasing = bv::AntiAliasing::Multisample;
   bad.samples = 64;
   EXPECT_THROW(bv::Renderer(scene, bad), std::invalid_argument);
 }

@@ -34,6 +34,15 @@ Eigen::Vector3d parse_vector3(const std::string& text, const std::string& option
 
 }  // namespace
 
+const char* aa_name(AntiAliasing aa) {
+  switch (aa) {
+    case AntiAliasing::None: return "none";
+    case AntiAliasing::PostProcess: return "fxaa";
+    case AntiAliasing::Multisample: return "msaa";
+  }
+  return "?";
+}
+
 ViewOptionHandles add_view_options(CLI::App& sub, ViewOptions& o) {
   ViewOptionHandles h;
   sub.add_option("--size", o.size, "image size (default 640x480)")->type_name("WxH");
@@ -47,10 +56,15 @@ ViewOptionHandles add_view_options(CLI::App& sub, ViewOptions& o) {
   sub.add_option("--background", o.background, "background colour, each 0..1 (default 0.32,0.34,0.43)")
       ->type_name("R,G,B");
   sub.add_flag("--grid", o.grid, "draw a floor grid just below the scene");
+  CLI::Option* aa = sub.add_option("--aa", o.aa,
+                                   "anti-aliasing: none, fxaa (post-process edge blending, fast) or msaa "
+                                   "(multisampling) (default " +
+                                       std::string(aa_name(RenderOptions{}.anti_aliasing)) + ")")
+                        ->check(CLI::IsMember({"none", "fxaa", "msaa"}));
   CLI::Option* samples =
-      sub.add_option("--samples", o.samples, "anti-aliasing samples per pixel (default 4; 1 = off)")
+      sub.add_option("--samples", o.samples, "multisampling samples per pixel, implies --aa msaa (default 4; 1 = off)")
           ->check(CLI::Range(1, 64));
-  sub.add_flag("--no-aa", o.no_aa, "turn anti-aliasing off (same as --samples 1)")->excludes(samples);
+  sub.add_flag("--no-aa", o.no_aa, "turn anti-aliasing off (same as --aa none)")->excludes(samples)->excludes(aa);
   sub.add_flag("--no-cull", o.no_cull, "draw back faces too (for meshes with inconsistent winding)");
   sub.add_flag("--per-pixel-lighting", o.per_pixel, "light per pixel (Phong) instead of per vertex: slower");
   sub.add_option("--png-level", o.png_level, "zlib level 0..9 (default 1: fast)")->check(CLI::Range(0, 9));
@@ -66,7 +80,19 @@ ViewOptionHandles add_view_options(CLI::App& sub, ViewOptions& o) {
 RenderOptions render_options_from(const ViewOptions& o) {
   RenderOptions r;
   parse_size(o.size, r.width, r.height);
-  r.samples = o.no_aa ? 1 : o.samples;
+  if (o.no_aa) {
+    r.anti_aliasing = AntiAliasing::None;
+  } else if (!o.aa.empty()) {
+    r.anti_aliasing = o.aa == "none" ? AntiAliasing::None
+                      : o.aa == "fxaa" ? AntiAliasing::PostProcess
+                      : o.aa == "msaa" ? AntiAliasing::Multisample
+                                       : throw std::runtime_error("--aa: '" + o.aa + "', expected none, fxaa or msaa");
+    if (o.samples > 0 && r.anti_aliasing != AntiAliasing::Multisample)
+      throw std::runtime_error("--samples: given with --aa " + o.aa + ", expected --aa msaa (or no --aa)");
+  } else if (o.samples > 0) {
+    r.anti_aliasing = AntiAliasing::Multisample;
+  }
+  if (o.samples > 0) r.samples = o.samples;
   r.cull_back_faces = !o.no_cull;
   r.lighting = o.per_pixel ? Lighting::PerPixel : Lighting::PerVertex;
   r.show_floor_grid = o.grid;

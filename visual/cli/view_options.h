@@ -21,7 +21,8 @@ struct ViewOptions {
   double fov = 30.0;
   std::string background;
   bool grid = false;
-  int samples = 4;
+  std::string aa;   // none | fxaa | msaa; empty: RenderOptions' default
+  int samples = 0;  // 0: not given (RenderOptions' default count); implies msaa
   bool no_aa = false;
   bool no_cull = false;
   bool per_pixel = false;
@@ -36,6 +37,9 @@ struct ViewOptionHandles {
 };
 
 ViewOptionHandles add_view_options(CLI::App& sub, ViewOptions& o);
+
+// The --aa name of a mode: none, fxaa, msaa.
+const char* aa_name(AntiAliasing aa);
 
 // Throw std::runtime_error naming the option for a bad value.
 RenderOptions render_options_from(const ViewOptions& o);

@@ -8,6 +8,7 @@ add_library(bondsim_visual_render STATIC
   scene_bounds.cpp
   camera.cpp
   floor_grid.cpp
+  edge_smoothing.cpp
   renderer.cpp
   sequence/trajectory.cpp
   sequence/trajectory_csv.cpp

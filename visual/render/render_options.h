@@ -11,10 +11,18 @@ namespace bondsim::visual {
 // Where lighting is computed (body_shaders.h): per vertex is the faster default.
 enum class Lighting { PerVertex, PerPixel };
 
+// How edges are anti-aliased.  PostProcess (`--aa fxaa`) draws the frame once per pixel
+// and then blends pixels along high-contrast edges (edge_smoothing.h); Multisample
+// (`--aa msaa`) rasterises and shades `samples` samples per pixel, which on llvmpipe
+// costs several times a frame without anti-aliasing (docs/rendering.md has numbers).
+enum class AntiAliasing { None, PostProcess, Multisample };
+
 struct RenderOptions {
   int width = 640;
   int height = 480;
-  // Multisample anti-aliasing: samples per pixel, 1 = off.  llvmpipe offers 4.
+  AntiAliasing anti_aliasing = AntiAliasing::PostProcess;
+  // Samples per pixel with AntiAliasing::Multisample (1 = no multisampling; llvmpipe
+  // offers up to 4); ignored otherwise.
   int samples = 4;
   Eigen::Vector3f background{0.32f, 0.34f, 0.43f};
   // Skips triangles facing away (meshes are counter-clockwise outside); measured to
@@ -28,5 +36,10 @@ struct RenderOptions {
   // See allocator_tuning.h.
   bool keep_freed_memory = true;
 };
+
+// Samples per pixel the drawing framebuffer gets: 1 unless multisampling.
+inline int multisample_count(const RenderOptions& o) {
+  return o.anti_aliasing == AntiAliasing::Multisample ? o.samples : 1;
+}
 
 }  // namespace bondsim::visual

@@ -7,6 +7,7 @@
 
 #include "visual/render/allocator_tuning.h"
 #include "visual/render/body_shaders.h"
+#include "visual/render/edge_smoothing.h"
 #include "visual/render/gl_handles.h"
 #include "visual/render/osmesa_context.h"
 #include "visual/render/shader_program.h"
@@ -31,7 +32,8 @@ void check_options(const RenderOptions& o) {
   if (o.width < 1 || o.height < 1 || o.width > 16384 || o.height > 16384)
     throw std::invalid_argument("image size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
                                 ", expected 1..16384 on each side");
-  if (o.samples < 1) throw std::invalid_argument("anti-aliasing samples must be >= 1 (1 = off)");
+  if (o.anti_aliasing == AntiAliasing::Multisample && o.samples < 1)
+    throw std::invalid_argument("anti-aliasing samples must be >= 1 (1 = off)");
 }
 
 GlRenderbuffer make_storage(GLenum format, int samples, int width, int height) {
@@ -57,10 +59,12 @@ struct Renderer::State {
   std::vector<BodyDraw> draws;
   std::size_t body_count = 0;
   std::size_t triangles = 0;
-  // Drawing goes to `draw_fbo` (multisampled when anti-aliasing); the image is read
-  // from `read_fbo`, which is `draw_fbo` itself without anti-aliasing.
+  // Drawing goes to `draw_fbo` (multisampled with AntiAliasing::Multisample); the image
+  // is read from `read_fbo`, which is `draw_fbo` itself without multisampling.
   GlRenderbuffer draw_color, draw_depth, resolve_color;
   GlFramebuffer draw_fbo, resolve_fbo;
+  // With AntiAliasing::PostProcess, run on the frame once it is read back.
+  std::unique_ptr<EdgeSmoother> smoother;
 
   explicit State(RenderOptions o) : options(std::move(o)) {}
   GLuint read_fbo() const { return resolve_fbo ? resolve_fbo.get() : draw_fbo.get(); }
@@ -83,7 +87,7 @@ Renderer::Renderer(const Scene& scene, RenderOptions options) {
 
   GLint max_samples = 1;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-  if (s.options.samples > max_samples)
+  if (multisample_count(s.options) > max_samples)
     throw std::invalid_argument("anti-aliasing with " + std::to_string(s.options.samples) +
                                 " samples, expected 1.." + std::to_string(max_samples) + " on " +
                                 s.context.renderer());
@@ -99,6 +103,7 @@ Renderer::Renderer(const Scene& scene, RenderOptions options) {
   upload_meshes(s, scene);
   if (s.options.show_floor_grid) upload_grid(s, s.options.floor_grid);
   make_framebuffers(s);
+  if (s.options.anti_aliasing == AntiAliasing::PostProcess) s.smoother = std::make_unique<EdgeSmoother>();
 
   // The projection flips y (render_into), so GL's bottom row holds the
   // image's top row and glReadPixels yields rows top first with no copy; the flip
@@ -110,7 +115,7 @@ Renderer::Renderer(const Scene& scene, RenderOptions options) {
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
   }
-  if (s.options.samples > 1) glEnable(GL_MULTISAMPLE);
+  if (multisample_count(s.options) > 1) glEnable(GL_MULTISAMPLE);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   check_gl("renderer set-up");
 }
@@ -193,7 +198,7 @@ void upload_grid(Renderer::State& s, const FloorGrid& grid) {
 }
 
 void make_framebuffers(Renderer::State& s) {
-  const int w = s.options.width, h = s.options.height, samples = s.options.samples;
+  const int w = s.options.width, h = s.options.height, samples = multisample_count(s.options);
   s.draw_color = make_storage(GL_RGBA8, samples, w, h);
   s.draw_depth = make_storage(GL_DEPTH_COMPONENT24, samples, w, h);
   s.draw_fbo = make_framebuffer();
@@ -273,6 +278,8 @@ void Renderer::render_into(std::span<const Eigen::Isometry3d> body_poses, const 
   glBindFramebuffer(GL_READ_FRAMEBUFFER, s.read_fbo());
   glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
   check_gl("render");
+  // The smoother treats x and y alike, so the flipped row order does not matter to it.
+  if (s.smoother) s.smoother->apply(image);
 }
 
 const RenderOptions& Renderer::options() const { return state_->options; }
