@@ -111,6 +111,36 @@ TEST(RenderCli, OptionErrorsAreClear) {
   EXPECT_EQ(entries(dir.path), 0u);  // no output for a failed command
 }
 
+TEST(RenderCli, AntiAliasingOptionsSelectTheMode) {
+  // --no-aa is --aa none, --samples N is --aa msaa with N samples, and no option is the
+  // default (--aa fxaa); the three modes give three different pictures.
+  const bt::ScratchDir dir("cli_aa");
+  const std::string base = exe + " render " + robot + " --pose 30,20,-20,45,60,10 --azimuth 30 --size 200x150";
+  const auto png = [&](const std::string& options, const std::string& name) {
+    const fs::path path = dir.path / (name + ".png");
+    const auto r = bt::run_command(base + options + " --out " + path.string());
+    EXPECT_EQ(r.exit_code, 0) << options << ": " << r.stderr_text;
+    return bt::read_bytes(path);
+  };
+  const auto none = png(" --aa none", "none"), fxaa = png(" --aa fxaa", "fxaa"), msaa = png(" --aa msaa", "msaa");
+  EXPECT_EQ(png(" --no-aa", "no_aa"), none);
+  EXPECT_EQ(png("", "default"), fxaa);
+  EXPECT_EQ(png(" --samples 4", "samples4"), msaa);
+  EXPECT_EQ(png(" --aa msaa --samples 1", "samples1"), none);  // one sample: no multisampling
+  EXPECT_NE(none, fxaa);
+  EXPECT_NE(none, msaa);
+  EXPECT_NE(fxaa, msaa);
+
+  auto r = bt::run_command(base + " --aa fxaa --samples 4 --out " + (dir.path / "x.png").string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.stderr_text.find("--samples: given with --aa fxaa, expected --aa msaa"), std::string::npos)
+      << r.stderr_text;
+  r = bt::run_command(base + " --aa smooth --out " + (dir.path / "x.png").string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.stderr_text.find("--aa"), std::string::npos) << r.stderr_text;
+  EXPECT_FALSE(fs::exists(dir.path / "x.png"));
+}
+
 TEST(RenderCli, UnwritableOutputIsReportedNotAHalfFile) {
   const bt::ScratchDir dir("cli_unwritable");
   const auto r = bt::run_command(exe + " render " + pendulum + " --out " + (dir.path / "missing" / "x.png").string());

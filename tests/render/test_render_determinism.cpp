@@ -1,10 +1,12 @@
 // The same input gives the same bytes (visual/render/renderer.h): a pose rendered
-// again after other poses, by a second Renderer, and by two separate processes of
-// `bondsim-visual render` (the PNG files compared byte for byte).
+// again after other poses, by a second Renderer (with each anti-aliasing mode), and by
+// two separate processes of `bondsim-visual render` (the PNG files compared byte for
+// byte; the default mode, post-process anti-aliasing).
 
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <string>
 
 #include "support/run_command.h"
 #include "visual/image/png_codec.h"
@@ -35,19 +37,24 @@ TEST(RenderDeterminism, SameInputSameBytesInOneProcess) {
   co.azimuth_deg = 30;
   co.elevation_deg = 20;
   const bv::Camera camera = bv::frame_camera(bv::Sphere{Eigen::Vector3d(300, 700, 0), 1400}, co, 640.0 / 480);
-  bv::RenderOptions options;
-  options.show_floor_grid = true;
-  options.floor_grid = bv::floor_grid_below(bv::SceneBounds(scene).at(a));
+  for (const bv::AntiAliasing aa :
+       {bv::AntiAliasing::None, bv::AntiAliasing::PostProcess, bv::AntiAliasing::Multisample}) {
+    SCOPED_TRACE("anti-aliasing mode " + std::to_string(int(aa)));
+    bv::RenderOptions options;
+    options.anti_aliasing = aa;
+    options.show_floor_grid = true;
+    options.floor_grid = bv::floor_grid_below(bv::SceneBounds(scene).at(a));
 
-  bv::Renderer first(scene, options);
-  const bv::Image a1 = first.render(a, camera);
-  const bv::Image b1 = first.render(b, camera);
-  const bv::Image a2 = first.render(a, camera);
-  EXPECT_EQ(a1, a2);
-  EXPECT_NE(a1, b1);  // the poses do show: not a constant picture
-  bv::Renderer second(scene, options);
-  EXPECT_EQ(second.render(b, camera), b1);
-  EXPECT_EQ(second.render(a, camera), a1);
+    bv::Renderer first(scene, options);
+    const bv::Image a1 = first.render(a, camera);
+    const bv::Image b1 = first.render(b, camera);
+    const bv::Image a2 = first.render(a, camera);
+    EXPECT_EQ(a1, a2);
+    EXPECT_NE(a1, b1);  // the poses do show: not a constant picture
+    bv::Renderer second(scene, options);
+    EXPECT_EQ(second.render(b, camera), b1);
+    EXPECT_EQ(second.render(a, camera), a1);
+  }
 }
 
 TEST(RenderDeterminism, TwoProcessesWriteIdenticalFiles) {
