@@ -6,7 +6,7 @@
 #    poses and camera for VTK, and installs pip's vtk into a venv under build/ (once;
 #    never in CI);
 # 3. runs REPEATS rounds, each one repetition of bench_render's modes (render only /
-#    render+PNG, with and without 4x MSAA, ablations) and then one of VTK's off-screen
+#    render+PNG, with 4x MSAA, post-process AA (fxaa) and no AA, ablations) and then one of VTK's off-screen
 #    OSMesa renderer on the same scene (vtk_baseline.py), the baseline;
 # 4. prints the medians side by side (compare.py), then the llvmpipe-thread and
 #    malloc-tuning variants (separate processes, interleaved: variants.py).

@@ -20,7 +20,8 @@ VARIANTS = [
     ("LP_NUM_THREADS=0, malloc tuning off", {"LP_NUM_THREADS": "0"}, ["--no-malloc-tuning"]),
     ("LP_NUM_THREADS=2, malloc tuning off", {"LP_NUM_THREADS": "2"}, ["--no-malloc-tuning"]),
 ]
-MODES = ["render, no AA", "render+PNG, no AA", "render, 4x AA", "render+PNG, 4x AA"]
+MODES = ["render, no AA", "render+PNG, no AA", "render, fxaa", "render+PNG, fxaa", "render, 4x AA",
+         "render+PNG, 4x AA"]
 
 
 def main():
