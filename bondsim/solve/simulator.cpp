@@ -185,11 +185,16 @@ struct Simulator::Impl {
     ++stats.outputs;
   }
 
+  // ybuf/ypbuf at t from the step polynomial, for just the unknowns `tape` reads.
+  void interpolate_for(const dae::Tape& tape, double t) {
+    poly.eval(t, tape.var_reads(), tape.der_reads(), ybuf.data(), ypbuf.data());
+  }
+
   void emit_interpolated(double t) {
     if (full_state)
       poly.eval_all(t, ybuf.data(), ypbuf.data());
     else
-      poly.eval(t, model.outputs().var_reads(), model.outputs().der_reads(), ybuf.data(), ypbuf.data());
+      interpolate_for(model.outputs(), t);
     emit(t, ybuf.data(), ypbuf.data());
   }
 
@@ -269,15 +274,14 @@ struct Simulator::Impl {
       };
       int events_here = 0;
       double last_event_t = -inf;
+      bool interrupted = false;
       while (!outputs_done) {
         if (!ida) {  // nothing to integrate: outputs of t and inputs only
           const double te = std::min(next_output(), next_exchange());
-          bool changed = false;
           if (te == next_exchange()) {
-            changed = do_exchange(te, y(), yp());
+            do_exchange(te, y(), yp());  // new inputs are read by the next row as they are
             ++kx;
           }
-          (void)changed;
           if (te == next_output()) {
             emit(te, y(), yp());
             ++k;
@@ -300,11 +304,8 @@ struct Simulator::Impl {
         double tout = std::min(next_output(), t_stop);
         if (!(tout > t + 1e-6 * dt)) tout = t_stop;
         const int flag = ida->step(tout, tret);
-        if (stop_requested()) {
-          out.end = RunEnd::Interrupted;
-          out.message = "stopped at t = " + fmt(t) + " s";
-          break;
-        }
+        // (Before the flag: a stop makes the step fail.)
+        if ((interrupted = stop_requested())) break;
         if (flag < 0) throw RunFailure{"IDA failed at t = " + fmt(tret) + " s: " + ida->last_error()};
         ida->load_polynomial(poly);
         measure_drift(tret);
@@ -320,7 +321,7 @@ struct Simulator::Impl {
           if (root ? !(te < limit - fuzz) : !(te <= limit + fuzz)) break;
           bool changed = false;
           if (te == tx) {
-            poly.eval_all(te, ybuf.data(), ypbuf.data());
+            interpolate_for(model.sends(), te);
             changed = do_exchange(te, ybuf.data(), ypbuf.data());
             ++kx;
           }
@@ -339,11 +340,7 @@ struct Simulator::Impl {
             break;
           }
         }
-        if (stop_requested()) {
-          out.end = RunEnd::Interrupted;
-          out.message = "stopped at t = " + fmt(t) + " s";
-          break;
-        }
+        if ((interrupted = stop_requested())) break;
         if (restarted || outputs_done || !root) continue;
         t = tret;
         events_here = (t - last_event_t <= 1e-12 * (1.0 + std::fabs(t))) ? events_here + 1 : 0;
@@ -351,6 +348,10 @@ struct Simulator::Impl {
         if (events_here > 100)
           throw RunFailure{"events chatter at t = " + fmt(t) + " s (over 100 at one instant)"};
         handle_roots(t, next_output());
+      }
+      if (interrupted) {
+        out.end = RunEnd::Interrupted;
+        out.message = "stopped at t = " + fmt(t) + " s";
       }
     } catch (const RunFailure& f) {
       out.end = RunEnd::Failed;
