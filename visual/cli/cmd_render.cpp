@@ -36,16 +36,9 @@ struct RenderCommandOptions {
   ViewOptions view;
 };
 
-// Body frames in the viewer frame: the system transform, then the kinematic chain.
-BodyPoses viewer_poses(const Scene& scene, const Pose& pose) {
-  BodyPoses poses = body_frames(scene, pose);
-  for (Eigen::Isometry3d& p : poses) p = scene.system * p;
-  return poses;
-}
-
 void render_one_frame(const Scene& scene, const RenderCommandOptions& o) {
   const Pose pose = pose_or_throw(scene, o.pose);
-  const BodyPoses poses = viewer_poses(scene, pose);
+  const BodyPoses poses = viewer_body_poses(scene, pose);
   RenderOptions options = render_options_from(o.view);
   const Eigen::AlignedBox3d box = SceneBounds(scene).at(poses);
   if (options.show_floor_grid) options.floor_grid = floor_grid_below(box);
@@ -90,7 +83,7 @@ void render_frame_sequence(const Scene& scene, const RenderCommandOptions& o) {
   for (std::size_t k = 0; k < count; ++k) {
     const std::vector<double> q = trajectory.at(frame_time(k, o.fps));
     joint_values.push_back(Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size())));
-    frames.push_back(viewer_poses(scene, joint_values.back()));
+    frames.push_back(viewer_body_poses(scene, joint_values.back()));
   }
   warn_limits_once(scene, joint_values);
 

@@ -47,6 +47,12 @@ std::vector<Eigen::Isometry3d> body_frames(const Scene& scene, const Pose& pose)
   return frames;
 }
 
+std::vector<Eigen::Isometry3d> viewer_body_poses(const Scene& scene, const Pose& pose) {
+  std::vector<Eigen::Isometry3d> frames = body_frames(scene, pose);
+  for (Eigen::Isometry3d& f : frames) f = scene.system * f;
+  return frames;
+}
+
 Eigen::Vector3d probe_coordinates(const std::vector<Eigen::Isometry3d>& frames, const Probe& probe) {
   const auto& body = frames.at(static_cast<std::size_t>(probe.body));
   const auto& refer = frames.at(static_cast<std::size_t>(probe.refer));

@@ -25,6 +25,9 @@ Eigen::Isometry3d joint_motion(const Joint& joint, double q);
 // Throws std::invalid_argument if pose.size() != scene.joints.size().
 std::vector<Eigen::Isometry3d> body_frames(const Scene& scene, const Pose& pose);
 
+// The same frames in the viewer frame (scene.system applied): what the renderer draws.
+std::vector<Eigen::Isometry3d> viewer_body_poses(const Scene& scene, const Pose& pose);
+
 Eigen::Vector3d probe_coordinates(const std::vector<Eigen::Isometry3d>& frames, const Probe& probe);
 
 // One per scene.probes, in order.

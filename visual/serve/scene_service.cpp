@@ -17,12 +17,6 @@ std::string joint_unit(const Joint& j) { return j.type == JointType::Revolute ? 
 
 }  // namespace
 
-BodyPoses viewer_body_poses(const Scene& scene, const Pose& q) {
-  BodyPoses poses = body_frames(scene, q);
-  for (Eigen::Isometry3d& p : poses) p = scene.system * p;
-  return poses;
-}
-
 SceneService::SceneService(const Scene& scene, ServeSettings settings)
     : scene_(scene), settings_(std::move(settings)) {
   if (!settings_.frames_dir.empty()) {

@@ -73,7 +73,4 @@ class SceneService {
   std::chrono::steady_clock::time_point started_, last_report_;
 };
 
-// Body frames in the viewer frame for joint values q (scene units).
-BodyPoses viewer_body_poses(const Scene& scene, const Pose& q);
-
 }  // namespace bondsim::visual
