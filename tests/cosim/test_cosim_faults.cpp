@@ -78,7 +78,13 @@ TEST(CosimFaults, VisualizerKilledStopsTheRunWithEveryRowWritten) {
   const std::string err = run->err();
   EXPECT_EQ(code, 1) << err;
   EXPECT_NE(err.find("error: lost the visualizer at t = "), std::string::npos) << err;
-  EXPECT_NE(err.find("end of stream"), std::string::npos) << err;
+  // Noticed from the pipe, not by the 60 s timeout: the dead peer shows as end of stream
+  // while we wait for a PROBE, or as EPIPE when the kill lands between a PROBE and the
+  // next STATE (a race the test cannot order); both say the server closed or died.
+  EXPECT_NE(err.find("closed the connection or died ("), std::string::npos) << err;
+  EXPECT_TRUE(err.find("(end of stream)") != std::string::npos || err.find("(Broken pipe)") != std::string::npos)
+      << err;
+  EXPECT_EQ(err.find("no answer from"), std::string::npos) << err;
   EXPECT_NE(err.find("was killed by SIGKILL"), std::string::npos) << err;
   const double lost_at = time_in(err, "lost the visualizer at t = ");
   const auto t = bondsim::plot::read_csv(d / "r.csv");
