@@ -1,5 +1,6 @@
 #include "ipc/tcp/tcp_connect.h"
 
+#include <boost/asio/error.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <thread>
 #include <vector>
@@ -20,6 +21,7 @@ std::unique_ptr<Connection> tcp_connect(const std::string& host_port, Deadline d
   const HostPort hp = parse_host_port(host_port, "", /*allow_port_zero=*/false);
   const auto start = Clock::now();
   std::string last_error = "no attempt made";
+  bool answered = false;  // some attempt got a reply (a refusal), not only silence
   // Resolve once: a numeric address needs no resolver, and a name does not move while
   // we retry the connection.
   std::vector<tcp::endpoint> endpoints;
@@ -68,7 +70,14 @@ std::unique_ptr<Connection> tcp_connect(const std::string& host_port, Deadline d
         boost::system::error_code ignored;
         socket.close(ignored);
         reactor->drain([&] { return connected; });
-        last_error = "no answer to the connection attempt";
+        // The deadline cut this attempt short. When an earlier attempt was answered
+        // ("Connection refused"), that answer says more than this one's silence, so it
+        // stays; a slow machine can start the last retry just before the deadline.
+        if (ec && ec != asio::error::operation_aborted) {
+          last_error = ec.message();
+        } else if (!answered) {
+          last_error = "no answer to the connection attempt";
+        }
         break;
       }
       if (!ec) {
@@ -77,6 +86,7 @@ std::unique_ptr<Connection> tcp_connect(const std::string& host_port, Deadline d
                                             "the server at " + hp.text());
       }
       last_error = ec.message();
+      answered = true;
     }
     if (Clock::now() + std::chrono::milliseconds(20) >= deadline) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));

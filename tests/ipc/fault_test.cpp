@@ -263,6 +263,29 @@ TEST_P(Fault, ServerThatIsNotThere) {
   EXPECT_NE(t.text.find("expected a visualizer"), std::string::npos) << t.text;
 }
 
+// The client retries a refused TCP connect every 20 ms until the connect timeout. On a
+// slow machine the last retry can start just before the deadline and be cut off unanswered;
+// the refusal the earlier attempts got must still be what the error says (CI once reported
+// "no answer to the connection attempt" here). Sweeping the timeout over one retry period
+// puts the deadline at every phase of the retry cycle.
+TEST(TcpConnect, ARefusedPortIsReportedAsRefusedWhereverTheDeadlineFalls) {
+  boost::asio::io_context io;
+  std::uint16_t port = 0;
+  {
+    boost::asio::ip::tcp::acceptor a(io, {boost::asio::ip::make_address("127.0.0.1"), 0});
+    port = a.local_endpoint().port();
+  }
+  const Endpoint where = parse_endpoint("127.0.0.1:" + std::to_string(port));
+  for (int ms = 60; ms <= 81; ++ms) {
+    ClientOptions o;
+    o.signals = {{"q1_rad", "rad"}};
+    o.connect_timeout = std::chrono::milliseconds(ms);
+    const Thrown t = thrown_by([&] { Client::connect(where, o); });
+    EXPECT_EQ(t.kind, Error::Kind::ConnectFailed) << t.text;
+    EXPECT_NE(t.text.find("Connection refused"), std::string::npos) << "timeout " << ms << " ms: " << t.text;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Transports, Fault, ::testing::Values(false, true), transport_name);
 
 }  // namespace
