@@ -205,9 +205,12 @@ TEST(CosimFaults, InterruptedRunEndsTheSessionCleanly) {
   EXPECT_NE(err.find("bondsim: interrupted by SIGINT at t = "), std::string::npos) << err;
   const auto t = bondsim::plot::read_csv(d / "r.csv");
   check_rows(t, t.rows());
-  // The frames of [0, t_last): one per 40 ms of the rows written.
+  // The frames of [0, t_last): one per 40 ms of the rows written, counted in whole
+  // milliseconds (the rows are on the 1 ms grid, checked above).
   const double t_last = t.columns[0].back();
-  EXPECT_EQ(ct::count_frames(d / "frames"), static_cast<std::size_t>(std::ceil(t_last * 25.0 - 1e-9)));
+  const auto ms_last = static_cast<std::size_t>(std::llround(t_last * 1000.0));
+  EXPECT_EQ(ct::count_frames(d / "frames"), (ms_last + 39) / 40)
+      << "last row at t = " << t_last << " s\n" << err;
 }
 
 TEST(CosimFaults, AVisualizerThatStopsAnsweringTimesOut) {

@@ -46,6 +46,33 @@ TEST(CosimFrameSchedule, TwentyFiveSecondsAtTwentyFiveFpsGive625Frames) {
   }
 }
 
+// After every state of a 1 ms grid (times i * 0.001 as the solver computes them, many a
+// few ulps off the decimal), the frames made are those of [0, i ms): ceil(i / 40) at
+// 25 fps, counted in integers. An interrupted run ends at any such state, and its frames
+// must match its rows: 5560 * 0.001 > 139 / 25 in doubles, yet frame 139 is not before it.
+TEST(CosimFrameSchedule, FramesAfterEachGridStateAreThoseStrictlyBeforeIt) {
+  bv::FrameSchedule s(25.0);
+  std::vector<bv::ScheduledFrame> due;
+  const std::vector<double> q{0.0};
+  for (std::size_t i = 0; i <= 25000; ++i) {
+    s.push(static_cast<double>(i) * 0.001, q, due);
+    ASSERT_EQ(s.frames_scheduled(), (i + 39) / 40) << "after the state at " << i << " ms";
+  }
+  // The same at 30 fps, whose frame times are not on the millisecond grid except every
+  // 100 ms: frames k with k / 30 < i / 1000, i.e. 1000 k < 30 i.
+  bv::FrameSchedule s30(30.0);
+  for (std::size_t i = 0; i <= 5000; ++i) {
+    s30.push(static_cast<double>(i) * 0.001, q, due);
+    ASSERT_EQ(s30.frames_scheduled(), (30 * i + 999) / 1000) << "after the state at " << i << " ms";
+  }
+  // A frame held back at such a state still gets the values of the two states around
+  // its time, as the trajectory interpolation gives them, to the bit.
+  const bv::Trajectory tr = grid(0.001, 25000, 3);
+  const auto frames = schedule(tr, 25.0);
+  ASSERT_EQ(frames.size(), 625u);
+  for (const auto& f : frames) ASSERT_EQ(f.q, tr.at(f.t)) << "frame " << f.index;
+}
+
 TEST(CosimFrameSchedule, OneFramePerPeriodNotPerExchange) {
   // Exchanges every 1 ms for 1 s at 10 fps: 10 frames, not 1001.
   EXPECT_EQ(schedule(grid(0.001, 1000, 1), 10.0).size(), 10u);

@@ -1,5 +1,6 @@
 #include "visual/serve/frame_schedule.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -9,6 +10,24 @@ namespace bondsim::visual {
 FrameSchedule::FrameSchedule(double fps) : fps_(fps) {
   if (!(fps > 0.0) || !std::isfinite(fps))
     throw std::invalid_argument("frames per second must be a positive number");
+}
+
+ScheduledFrame FrameSchedule::interpolated(std::size_t k, double tk, double t, std::span<const double> q) const {
+  ScheduledFrame f;
+  f.index = k;
+  f.t = tk;
+  if (!have_previous_ || tk <= t_previous_) {
+    // Before the first state (or at the previous one, w = 0): its values as they are.
+    if (have_previous_)
+      f.q = q_previous_;
+    else
+      f.q.assign(q.begin(), q.end());
+  } else {
+    const double w = (tk - t_previous_) / (t - t_previous_);
+    f.q.resize(q.size());
+    for (std::size_t j = 0; j < q.size(); ++j) f.q[j] = q_previous_[j] + w * (q[j] - q_previous_[j]);
+  }
+  return f;
 }
 
 void FrameSchedule::push(double t, std::span<const double> q, std::vector<ScheduledFrame>& due) {
@@ -24,21 +43,18 @@ void FrameSchedule::push(double t, std::span<const double> q, std::vector<Schedu
     // Computed from k, never accumulated, so frame k is at k / fps to the last bit.
     const double tk = static_cast<double>(next_) / fps_;
     if (!(tk < t)) break;
-    ScheduledFrame f;
-    f.index = next_;
-    f.t = tk;
-    if (!have_previous_ || tk <= t_previous_) {
-      // Before the first state (or at the previous one, w = 0): its values as they are.
-      if (have_previous_)
-        f.q = q_previous_;
-      else
-        f.q.assign(q.begin(), q.end());
-    } else {
-      const double w = (tk - t_previous_) / (t - t_previous_);
-      f.q.resize(q.size());
-      for (std::size_t j = 0; j < q.size(); ++j) f.q[j] = q_previous_[j] + w * (q[j] - q_previous_[j]);
-    }
-    due.push_back(std::move(f));
+    // The values come from the two states around tk (t_previous <= tk < t), the bracket
+    // Trajectory::at uses, even when the frame is held back below.
+    if (!held_ || held_->index != next_) held_ = interpolated(next_, tk, t, q);
+    // Due once a state is past frame k by more than rounding. A state on the solver's
+    // grid (5560 * 0.001 = 5.5600000000000005) is *at* frame 139 (139 / 25 =
+    // 5.5599999999999996), not after it: the same relative slack of 1e-9 frames as
+    // frame_count (visual/render/sequence/trajectory.h) uses for a trajectory's end.
+    // Such a frame waits for a later state; if none comes it is the run's end instant.
+    const double frames_before_t = t * fps_;
+    if (!(frames_before_t - static_cast<double>(next_) > 1e-9 * std::max(1.0, frames_before_t))) break;
+    due.push_back(std::move(*held_));
+    held_.reset();
     ++next_;
   }
   have_previous_ = true;

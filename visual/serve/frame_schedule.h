@@ -8,9 +8,11 @@
 // `bondsim-visual render --trajectory` makes from its results CSV.  Before the first
 // state the first values are held.  A frame at exactly the last state's time is not
 // produced: frames cover [0, t_last), so a 25 s run at 25 fps gives the 625 frames of a
-// 25 s video.
+// 25 s video.  "Exactly" allows for rounding (1e-9 of a frame): a state at 5560 * 0.001 s
+// is at frame 139 (139 / 25 s), though the double is a few ulps past it.
 
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -36,11 +38,15 @@ class FrameSchedule {
   double fps() const { return fps_; }
 
  private:
+  // Frame k at tk from the previous state and this one (t, q).
+  ScheduledFrame interpolated(std::size_t k, double tk, double t, std::span<const double> q) const;
+
   double fps_;
   std::size_t next_ = 0;
   bool have_previous_ = false;
   double t_previous_ = 0.0;
   std::vector<double> q_previous_;
+  std::optional<ScheduledFrame> held_;  // frame next_, computed, at the latest state's time
 };
 
 }  // namespace bondsim::visual
