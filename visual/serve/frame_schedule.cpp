@@ -1,9 +1,10 @@
 #include "visual/serve/frame_schedule.h"
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "visual/render/sequence/trajectory.h"
 
 namespace bondsim::visual {
 
@@ -41,18 +42,17 @@ void FrameSchedule::push(double t, std::span<const double> q, std::vector<Schedu
   }
   for (;;) {
     // Computed from k, never accumulated, so frame k is at k / fps to the last bit.
-    const double tk = static_cast<double>(next_) / fps_;
+    const double tk = frame_time(next_, fps_);
     if (!(tk < t)) break;
     // The values come from the two states around tk (t_previous <= tk < t), the bracket
     // Trajectory::at uses, even when the frame is held back below.
     if (!held_ || held_->index != next_) held_ = interpolated(next_, tk, t, q);
     // Due once a state is past frame k by more than rounding. A state on the solver's
     // grid (5560 * 0.001 = 5.5600000000000005) is *at* frame 139 (139 / 25 =
-    // 5.5599999999999996), not after it: the same relative slack of 1e-9 frames as
-    // frame_count (visual/render/sequence/trajectory.h) uses for a trajectory's end.
-    // Such a frame waits for a later state; if none comes it is the run's end instant.
+    // 5.5599999999999996), not after it: the slack frame_count uses for a trajectory's
+    // end. Such a frame waits for a later state; if none comes it is the run's end instant.
     const double frames_before_t = t * fps_;
-    if (!(frames_before_t - static_cast<double>(next_) > 1e-9 * std::max(1.0, frames_before_t))) break;
+    if (!(frames_before_t - static_cast<double>(next_) > frame_rounding_slack(frames_before_t))) break;
     due.push_back(std::move(*held_));
     held_.reset();
     ++next_;

@@ -27,10 +27,8 @@ std::size_t frame_count(double end_time_s, double fps) {
   if (!(fps > 0.0) || !std::isfinite(fps)) throw std::invalid_argument("frames per second must be positive");
   if (!(end_time_s >= 0.0) || !std::isfinite(end_time_s))
     throw std::invalid_argument("the trajectory must end at a time >= 0");
-  // Relative slack of 1e-9 absorbs the rounding of t * fps (e.g. 0.1 * 30), far below
-  // a frame at any sensible rate.
   const double frames = end_time_s * fps;
-  return static_cast<std::size_t>(std::floor(frames + 1e-9 * std::max(1.0, frames))) + 1;
+  return static_cast<std::size_t>(std::floor(frames + frame_rounding_slack(frames))) + 1;
 }
 
 }  // namespace bondsim::visual

@@ -4,6 +4,7 @@
 // floor(T * fps) with T the last sample time; between samples joint values are
 // interpolated linearly, before the first and after the last they are held.
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -25,5 +26,11 @@ struct Trajectory {
 // as that integer.  Throws std::invalid_argument for fps <= 0 or a negative end time.
 std::size_t frame_count(double end_time_s, double fps);
 inline double frame_time(std::size_t k, double fps) { return static_cast<double>(k) / fps; }
+
+// How far a time, counted in frames (t * fps), may be from a whole frame and still be on
+// it: 1e-9 of a frame, relative, which absorbs the rounding of t * fps (0.1 * 30, or a
+// solver's grid time 5560 * 0.001 at 25 fps), far below a frame at any sensible rate.
+// Shared by frame_count and the live schedule (visual/serve/frame_schedule.h).
+inline double frame_rounding_slack(double frames) { return 1e-9 * std::max(1.0, frames); }
 
 }  // namespace bondsim::visual
