@@ -25,7 +25,10 @@ function(bondsim_defaults target)
     -Wconversion -Wsign-conversion -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
     # GCC 12 reports impossible overlaps inside libstdc++'s std::string at -O2/-O3
     # (GCC bug 105329): a false positive in the standard library, not in our code.
-    -Wno-restrict)
+    -Wno-restrict
+    # The same GCC 12 false positive in std::string operator+ at -O3 (GCC bug 105651),
+    # reported once precompiled headers change the inlining context of test files.
+    -Wno-stringop-overflow)
   if(BONDSIM_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
@@ -64,3 +67,4 @@ endif()
 if(BONDSIM_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+include(cmake/precompiled_headers.cmake)
