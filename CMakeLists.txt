@@ -2,7 +2,8 @@ cmake_minimum_required(VERSION 3.25)
 project(bondsim VERSION 0.1.0 LANGUAGES C CXX)
 
 # bondsim: a bond-graph DAE engine (bondsim/) and a 3D visualizer (visual/) that
-# run as two processes and talk through ipc/. See README.md for the layout.
+# run as two processes and talk through ipc/; both build on geometry/ (meshes, mass
+# properties), and tools/ holds the part generator. See README.md for the layout.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -53,9 +54,11 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
 
 enable_testing()
 
+add_subdirectory(geometry)
 add_subdirectory(ipc)
 add_subdirectory(visual)
 add_subdirectory(bondsim)
+add_subdirectory(tools)
 if(BONDSIM_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

@@ -1,7 +1,7 @@
 # The dynamics engine, one directory per pipeline stage:
 #   lang/  model text -> syntax tree        graph/  syntax tree -> bond graph -> System
 #   dae/   System analysis, residual+Jacobian solve/  IDA integration, initialisation, events
-#   sinks/ results (CSV, IPC)                multibody/ mesh mass properties, builtins
+#   sinks/ results (CSV, IPC)                multibody/ mesh builtins, body info
 #   plot/  PNG plots of results              cli/   the `bondsim` program
 add_subdirectory(dae)
 add_subdirectory(lang)

@@ -2,13 +2,10 @@
 #   script/  scene-script text -> syntax -> Scene      scene/  scene tree, kinematics, probes
 #   mesh/    primitives, part loading (assimp)         render/ OSMesa + OpenGL, camera
 #   image/   PNG encoding (libpng), off the render thread
-#   partgen/ the program that generates the project's part meshes (models/parts/)
 #   serve/   the co-simulation server's work (probes, frame schedule, render thread)
 #   cli/     the `bondsim-visual` program
 add_subdirectory(image)
 add_subdirectory(render)
-add_subdirectory(meshfile)
-add_subdirectory(partgen)
 add_subdirectory(mesh)
 add_subdirectory(script)
 add_subdirectory(scene)

@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "visual/meshfile/write_stl.h"
+#include "geometry/meshfile/write_stl.h"
 
 namespace bondsim::bench {
 
@@ -29,7 +29,7 @@ void export_for_vtk(const std::filesystem::path& dir, const visual::Scene& scene
   for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
     const visual::Body& body = scene.bodies[b];
     if (!body.rendered) continue;
-    meshfile::TriangleSoup soup;
+    geometry::TriangleSoup soup;
     for (const visual::Mesh& mesh : body.meshes) {
       const auto base = static_cast<std::uint32_t>(soup.positions.size());
       for (const Eigen::Vector3f& p : mesh.positions) soup.positions.push_back(p.cast<double>());
@@ -37,7 +37,7 @@ void export_for_vtk(const std::filesystem::path& dir, const visual::Scene& scene
         soup.triangles.push_back({base + mesh.indices[i], base + mesh.indices[i + 1], base + mesh.indices[i + 2]});
     }
     const std::string stl = "body_" + std::to_string(b) + ".stl";
-    meshfile::write_binary_stl(dir / stl, soup, body.name);
+    geometry::write_binary_stl(dir / stl, soup, body.name);
     const Eigen::Vector3f c = body.color.cwiseMax(0.0f).cwiseMin(1.0f);
     j["bodies"].push_back({{"index", b}, {"name", body.name}, {"stl", stl}, {"color", {c.x(), c.y(), c.z()}}});
     drawn.push_back(b);

@@ -8,8 +8,8 @@
 
 #include "bondsim/dae/diagnostic.h"
 #include "bondsim/multibody/builtins_part_search.h"
-#include "bondsim/multibody/mesh_mass_properties.h"
-#include "visual/meshfile/read_mesh.h"
+#include "geometry/mass/mesh_mass_properties.h"
+#include "geometry/meshfile/read_mesh.h"
 
 namespace bondsim::multibody {
 
@@ -17,6 +17,8 @@ namespace fs = std::filesystem;
 using graph::BuiltinArg;
 using graph::BuiltinContext;
 using graph::ConstMatrix;
+using geometry::mass_properties;
+using geometry::MassProperties;
 
 namespace {
 
@@ -36,7 +38,7 @@ const MassProperties& part_properties(const fs::path& file) {
   const fs::file_time_type mtime = fs::last_write_time(file, ec);
   auto it = cache.find(file);
   if (it != cache.end() && !ec && it->second.mtime == mtime) return it->second.unit_density;
-  CachedPart entry{mtime, mass_properties(meshfile::read_mesh(file), 1.0)};
+  CachedPart entry{mtime, mass_properties(geometry::read_mesh(file), 1.0)};
   return cache.insert_or_assign(file, std::move(entry)).first->second.unit_density;
 }
 

@@ -12,7 +12,7 @@
 // `part` is a part name, found as the scene scripts find it (builtins_part_search.h);
 // `unit_m` is the length of one mesh unit in metres, default 0.001 (the project's parts
 // are in millimetres, like the scene scripts).  The mesh must be closed and outward
-// oriented (bondsim/multibody/mesh_topology.h); anything else is a model error at the
+// oriented (geometry/topology/mesh_topology.h); anything else is a model error at the
 // call, naming the file.
 //
 // Call register_multibody_builtins(bondsim::graph::builtin_registry()) once before

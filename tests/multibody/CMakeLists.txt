@@ -15,14 +15,6 @@ target_link_libraries(test_multibody_reference PRIVATE Eigen3::Eigen Boost::head
 bondsim_defaults(test_multibody_reference)
 gtest_discover_tests(test_multibody_reference DISCOVERY_TIMEOUT 60)
 
-# Mesh mass properties (bondsim_multibody): the closedness check and the divergence-
-# theorem integrals against closed-form solids.
-add_executable(test_mesh_mass_properties test_mesh_topology.cpp test_mesh_mass_properties.cpp)
-target_include_directories(test_mesh_mass_properties PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(test_mesh_mass_properties PRIVATE bondsim_multibody GTest::gtest_main)
-bondsim_defaults(test_mesh_mass_properties)
-gtest_discover_tests(test_mesh_mass_properties DISCOVERY_TIMEOUT 60)
-
 # The model builtins over part meshes (bondsim_multibody_builtins).
 add_executable(test_multibody_builtins test_multibody_builtins.cpp)
 target_link_libraries(test_multibody_builtins PRIVATE bondsim_multibody_builtins GTest::gtest_main)
@@ -47,7 +39,7 @@ multibody_model_test(test_prismatic_joint_model test_prismatic_joint_model.cpp)
 
 # `bondsim info` through the real executable.
 add_executable(test_multibody_info_cli test_info_cli.cpp)
-target_link_libraries(test_multibody_info_cli PRIVATE bondsim_multibody nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(test_multibody_info_cli PRIVATE bondsim_geometry nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(test_multibody_info_cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_multibody_info_cli PRIVATE BONDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BONDSIM_EXE="$<TARGET_FILE:bondsim>")

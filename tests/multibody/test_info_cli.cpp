@@ -11,9 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bondsim/multibody/mesh_mass_properties.h"
+#include "geometry/mass/mesh_mass_properties.h"
 #include "tests/engine/process.h"
-#include "visual/meshfile/read_mesh.h"
+#include "geometry/meshfile/read_mesh.h"
 
 namespace {
 
@@ -43,11 +43,11 @@ TEST(InfoCli, Irb1600BodiesFromThePartMeshes) {
   ASSERT_EQ(bodies.size(), 7u);
 
   // The meshes measured directly, at unit density in mm.
-  std::array<bondsim::multibody::MassProperties, 7> props;
+  std::array<bondsim::geometry::MassProperties, 7> props;
   double volume = 0.0;
   for (int i = 0; i < 7; ++i) {
-    props[static_cast<std::size_t>(i)] = bondsim::multibody::mass_properties(
-        bondsim::meshfile::read_mesh(std::string(BONDSIM_SOURCE_DIR) + "/models/parts/" + kParts[i] + ".stl"), 1.0);
+    props[static_cast<std::size_t>(i)] = bondsim::geometry::mass_properties(
+        bondsim::geometry::read_mesh(std::string(BONDSIM_SOURCE_DIR) + "/models/parts/" + kParts[i] + ".stl"), 1.0);
     volume += props[static_cast<std::size_t>(i)].volume;
   }
   double total = 0.0;
@@ -68,7 +68,7 @@ TEST(InfoCli, Irb1600BodiesFromThePartMeshes) {
       EXPECT_NEAR(b.at("gravity_mps2").at(static_cast<std::size_t>(a)).get<double>(), a == 2 ? -9.81 : 0.0, 0.0);
     }
     // Inertia about the centre of mass of the solid with mass m: kg mm^2 -> kg m^2.
-    const Eigen::Matrix3d J = bondsim::multibody::with_mass(p, m).inertia_com * 1e-6;
+    const Eigen::Matrix3d J = bondsim::geometry::with_mass(p, m).inertia_com * 1e-6;
     for (int a = 0; a < 3; ++a)
       for (int c = 0; c < 3; ++c)
         EXPECT_NEAR(b.at("inertia_kgm2").at(static_cast<std::size_t>(a)).at(static_cast<std::size_t>(c)).get<double>(),

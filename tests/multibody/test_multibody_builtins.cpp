@@ -13,7 +13,7 @@
 #include "bondsim/graph/builtins.h"
 #include "bondsim/graph/load_model.h"
 #include "bondsim/multibody/builtins.h"
-#include "visual/meshfile/write_stl.h"
+#include "geometry/meshfile/write_stl.h"
 
 namespace fs = std::filesystem;
 using bondsim::graph::BuiltinArg;
@@ -23,8 +23,8 @@ using bondsim::graph::ConstMatrix;
 namespace {
 
 // Box [x0, x0+a] x [y0, y0+b] x [z0, z0+c] (mm), outward winding.
-bondsim::meshfile::TriangleSoup box(double x0, double y0, double z0, double a, double b, double c) {
-  bondsim::meshfile::TriangleSoup s;
+bondsim::geometry::TriangleSoup box(double x0, double y0, double z0, double a, double b, double c) {
+  bondsim::geometry::TriangleSoup s;
   s.source = "box";
   s.positions = {{x0, y0, z0},         {x0 + a, y0, z0},         {x0 + a, y0 + b, z0},
                  {x0, y0 + b, z0},     {x0, y0, z0 + c},         {x0 + a, y0, z0 + c},
@@ -45,7 +45,7 @@ class MultibodyBuiltins : public ::testing::Test {
     fs::create_directories(dir_ / "parts");
     // 100 x 200 x 300 mm, its corner at (1000, -50, 20) mm: far from the origin, like
     // the robot's parts drawn in world coordinates.
-    bondsim::meshfile::write_binary_stl(dir_ / "parts" / "Box.stl", box(1000, -50, 20, 100, 200, 300), "Box");
+    bondsim::geometry::write_binary_stl(dir_ / "parts" / "Box.stl", box(1000, -50, 20, 100, 200, 300), "Box");
     ctx_.model_file = dir_ / "model.bgm";
     ctx_.where = {ctx_.model_file.string(), 3, 7};
   }
@@ -116,7 +116,7 @@ TEST_F(MultibodyBuiltins, MissingPartListsTheFoldersSearched) {
 TEST_F(MultibodyBuiltins, OpenMeshIsAModelErrorNamingTheFile) {
   auto open = box(0, 0, 0, 1, 1, 1);
   open.triangles.pop_back();
-  bondsim::meshfile::write_binary_stl(dir_ / "parts" / "Open.stl", open, "Open");
+  bondsim::geometry::write_binary_stl(dir_ / "parts" / "Open.stl", open, "Open");
   try {
     call("mesh_com", {text("Open")});
     FAIL() << "expected a ModelError";
@@ -137,7 +137,7 @@ TEST_F(MultibodyBuiltins, BadArgumentsAreModelErrors) {
 TEST_F(MultibodyBuiltins, PartsFolderFromEnvironment) {
   const fs::path elsewhere = dir_ / "elsewhere";
   fs::create_directories(elsewhere);
-  bondsim::meshfile::write_binary_stl(elsewhere / "Cube.stl", box(0, 0, 0, 10, 10, 10), "Cube");
+  bondsim::geometry::write_binary_stl(elsewhere / "Cube.stl", box(0, 0, 0, 10, 10, 10), "Cube");
   ::setenv("BONDSIM_PARTS", (dir_ / "nothing:" ).string().append(elsewhere.string()).c_str(), 1);
   const double v = call("mesh_volume", {text("Cube")}).values[0];
   ::unsetenv("BONDSIM_PARTS");

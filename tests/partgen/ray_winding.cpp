@@ -26,7 +26,7 @@ struct Projected {
   double area2;  // signed, > 0 when counter-clockwise seen from the ray's far end
 };
 
-std::vector<Projected> project(const meshfile::TriangleSoup& soup, int axis) {
+std::vector<Projected> project(const geometry::TriangleSoup& soup, int axis) {
   const int iu = (axis + 1) % 3, iv = (axis + 2) % 3;
   std::vector<Projected> out;
   out.reserve(soup.triangles.size());
@@ -74,7 +74,7 @@ bool crossing(const Projected& p, const Eigen::Vector2d& uv, double& depth, int&
 
 }  // namespace
 
-RayCensus cast_rays(const meshfile::TriangleSoup& soup, int axis, int cells) {
+RayCensus cast_rays(const geometry::TriangleSoup& soup, int axis, int cells) {
   const auto tris = project(soup, axis);
   Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
   for (const auto& p : tris) {
@@ -133,7 +133,7 @@ RayCensus cast_rays(const meshfile::TriangleSoup& soup, int axis, int cells) {
   return census;
 }
 
-int winding_at(const meshfile::TriangleSoup& soup, const Eigen::Vector3d& p) {
+int winding_at(const geometry::TriangleSoup& soup, const Eigen::Vector3d& p) {
   int winding = 0;
   const Eigen::Vector2d uv(p.x(), p.y());
   for (const auto& t : project(soup, 2)) {

@@ -11,7 +11,7 @@
 
 #include <Eigen/Core>
 
-#include "visual/meshfile/triangle_soup.h"
+#include "geometry/meshfile/triangle_soup.h"
 
 namespace bondsim::testing {
 
@@ -24,10 +24,10 @@ struct RayCensus {
 };
 
 // `axis` 0, 1, 2 for rays along x, y, z; cells x cells rays over the bounding box.
-RayCensus cast_rays(const meshfile::TriangleSoup& soup, int axis, int cells);
+RayCensus cast_rays(const geometry::TriangleSoup& soup, int axis, int cells);
 
 // Winding number of a point (a ray along +z from the point to infinity, counted from
 // the far end): 1 inside a solid, 0 outside.
-int winding_at(const meshfile::TriangleSoup& soup, const Eigen::Vector3d& p);
+int winding_at(const geometry::TriangleSoup& soup, const Eigen::Vector3d& p);
 
 }  // namespace bondsim::testing

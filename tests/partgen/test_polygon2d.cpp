@@ -6,7 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "visual/partgen/polygon2d.h"
+#include "tools/partgen/polygon2d.h"
 
 using namespace bondsim::partgen;
 

@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "tests/partgen/ray_winding.h"
-#include "visual/partgen/solid_builder.h"
+#include "tools/partgen/solid_builder.h"
 
-using bondsim::meshfile::TriangleSoup;
+using bondsim::geometry::TriangleSoup;
 using bondsim::partgen::add_box;
 using bondsim::testing::cast_rays;
 using bondsim::testing::winding_at;

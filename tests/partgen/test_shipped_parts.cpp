@@ -17,16 +17,16 @@
 #include <string>
 #include <unistd.h>
 
-#include "bondsim/multibody/mesh_mass_properties.h"
-#include "bondsim/multibody/mesh_topology.h"
+#include "geometry/mass/mesh_mass_properties.h"
+#include "geometry/topology/mesh_topology.h"
 #include "tests/partgen/ray_winding.h"
-#include "visual/meshfile/read_mesh.h"
+#include "geometry/meshfile/read_mesh.h"
 
 namespace fs = std::filesystem;
-using bondsim::meshfile::read_mesh;
-using bondsim::meshfile::TriangleSoup;
-using bondsim::multibody::closed_shells;
-using bondsim::multibody::mass_properties;
+using bondsim::geometry::read_mesh;
+using bondsim::geometry::TriangleSoup;
+using bondsim::geometry::closed_shells;
+using bondsim::geometry::mass_properties;
 using bondsim::testing::cast_rays;
 using bondsim::testing::winding_at;
 

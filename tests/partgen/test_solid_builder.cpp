@@ -7,14 +7,14 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "bondsim/multibody/mesh_mass_properties.h"
-#include "bondsim/multibody/mesh_topology.h"
-#include "visual/partgen/solid_builder.h"
+#include "geometry/mass/mesh_mass_properties.h"
+#include "geometry/topology/mesh_topology.h"
+#include "tools/partgen/solid_builder.h"
 
 using namespace bondsim::partgen;
-using bondsim::meshfile::TriangleSoup;
-using bondsim::multibody::closed_shells;
-using bondsim::multibody::mass_properties;
+using bondsim::geometry::TriangleSoup;
+using bondsim::geometry::closed_shells;
+using bondsim::geometry::mass_properties;
 
 namespace {
 constexpr double pi = std::numbers::pi;

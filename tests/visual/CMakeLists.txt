@@ -14,7 +14,7 @@ add_executable(test_visual_script
   test_transform.cpp
   test_build_scene.cpp
 )
-target_link_libraries(test_visual_script PRIVATE bondsim_visual_scene bondsim_meshfile GTest::gtest_main)
+target_link_libraries(test_visual_script PRIVATE bondsim_visual_scene bondsim_geometry GTest::gtest_main)
 target_compile_definitions(test_visual_script PRIVATE ${visual_test_defs})
 bondsim_defaults(test_visual_script)
 gtest_discover_tests(test_visual_script DISCOVERY_TIMEOUT 60)
@@ -25,7 +25,7 @@ add_executable(test_visual_mesh
   test_normals.cpp
   test_part_search.cpp
 )
-target_link_libraries(test_visual_mesh PRIVATE bondsim_visual_scene bondsim_meshfile GTest::gtest_main)
+target_link_libraries(test_visual_mesh PRIVATE bondsim_visual_scene bondsim_geometry GTest::gtest_main)
 target_compile_definitions(test_visual_mesh PRIVATE ${visual_test_defs})
 bondsim_defaults(test_visual_mesh)
 gtest_discover_tests(test_visual_mesh DISCOVERY_TIMEOUT 60)

@@ -11,7 +11,7 @@
 
 #include "tests/support/irb1600_dh.h"
 #include "tests/visual/script_files.h"
-#include "visual/meshfile/read_mesh.h"
+#include "geometry/meshfile/read_mesh.h"
 #include "visual/scene/kinematics.h"
 #include "visual/script/load_script.h"
 
@@ -145,7 +145,7 @@ TEST(KinematicsIrb1600, PartsAreDrawnInWorldCoordinatesAtTheZeroPose) {
   ASSERT_EQ(s.parts.size(), 7u);
   const auto frames = bv::body_frames(s, bv::Pose::Zero(6));
   for (std::size_t k = 0; k < 7; ++k) {
-    const auto soup = bondsim::meshfile::read_mesh(s.parts[k].path);
+    const auto soup = bondsim::geometry::read_mesh(s.parts[k].path);
     Eigen::Vector3d flo = Eigen::Vector3d::Constant(1e300), fhi = -flo;
     for (const auto& p : soup.positions) {
       flo = flo.cwiseMin(p);

@@ -7,7 +7,7 @@
 
 #include "tests/visual/temp_dir.h"
 #include "visual/mesh/part_search.h"
-#include "visual/meshfile/write_stl.h"
+#include "geometry/meshfile/write_stl.h"
 #include "visual/script/load_script.h"
 
 namespace bv = bondsim::visual;
@@ -18,7 +18,7 @@ namespace {
 
 // A binary STL box [0,s]^3 through the project's STL writer.
 void write_box_stl(const fs::path& p, double s) {
-  bondsim::meshfile::TriangleSoup soup;
+  bondsim::geometry::TriangleSoup soup;
   soup.positions = {{0, 0, 0}, {s, 0, 0}, {s, s, 0}, {0, s, 0}, {0, 0, s}, {s, 0, s}, {s, s, s}, {0, s, s}};
   const std::array<std::array<std::uint32_t, 4>, 6> quads = {
       {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}}};
@@ -27,7 +27,7 @@ void write_box_stl(const fs::path& p, double s) {
     soup.triangles.push_back({q[0], q[2], q[3]});
   }
   fs::create_directories(p.parent_path());
-  bondsim::meshfile::write_binary_stl(p, soup, "test box");
+  bondsim::geometry::write_binary_stl(p, soup, "test box");
 }
 
 // A one-triangle OBJ, to tell formats apart by triangle count.

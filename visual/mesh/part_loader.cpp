@@ -1,12 +1,12 @@
 #include "visual/mesh/part_loader.h"
 
 #include "visual/mesh/normals.h"
-#include "visual/meshfile/read_mesh.h"
+#include "geometry/meshfile/read_mesh.h"
 
 namespace bondsim::visual {
 
 Mesh load_part_mesh(const std::filesystem::path& file, double scale) {
-  const meshfile::TriangleSoup soup = meshfile::read_mesh(file);
+  const geometry::TriangleSoup soup = geometry::read_mesh(file);
   return shade_with_feature_angle(soup.positions, soup.triangles, scale);
 }
 

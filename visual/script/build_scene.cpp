@@ -10,7 +10,7 @@
 #include "visual/mesh/part_loader.h"
 #include "visual/mesh/part_search.h"
 #include "visual/mesh/primitives.h"
-#include "visual/meshfile/triangle_soup.h"
+#include "geometry/meshfile/triangle_soup.h"
 #include "visual/script/keywords.h"
 #include "visual/script/transform.h"
 
@@ -214,7 +214,7 @@ class Builder {
     it.kind = "part";
     try {
       it.meshes.push_back(load_part_mesh(*file, p.scale));
-    } catch (const meshfile::MeshFileError& e) {
+    } catch (const geometry::MeshFileError& e) {
       // Keep the reader's "<found>, expected <what>", located at the Part statement.
       std::string reason = e.what();
       const std::string prefix = e.path() + ": error: ";

@@ -1,0 +1,1 @@
+#include "visual/scene/scene.h"

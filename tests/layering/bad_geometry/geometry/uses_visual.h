@@ -1,0 +1,1 @@
+#include <visual/mesh/mesh.h>

@@ -1,0 +1,1 @@
+#include "bondsim/dae/system.h"
