@@ -46,6 +46,8 @@ find_package(PNG REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+# FCL 0.7 (Debian libfcl-dev) exports its library as the imported target `fcl`.
+find_package(fcl 0.7 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # PLplot's own CMake package file names every language binding (Tcl, Qt, ...), most of

@@ -12,3 +12,14 @@ add_library(bondsim_geometry
 target_include_directories(bondsim_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bondsim_geometry PUBLIC Eigen3::Eigen PRIVATE assimp::assimp)
 bondsim_defaults(bondsim_geometry)
+
+# collision/: the contact queries on FCL (exact primitives, BVH meshes built once),
+# a library of its own so that only the programs that query contacts link FCL.
+add_library(bondsim_geometry_collision
+  collision/manifold.cpp
+  collision/fcl_shape.cpp
+  collision/pair_query.cpp
+)
+target_include_directories(bondsim_geometry_collision PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bondsim_geometry_collision PUBLIC bondsim_geometry fcl Eigen3::Eigen)
+bondsim_defaults(bondsim_geometry_collision)

@@ -12,3 +12,11 @@ target_include_directories(test_mesh_mass_properties PRIVATE ${PROJECT_SOURCE_DI
 target_link_libraries(test_mesh_mass_properties PRIVATE bondsim_geometry GTest::gtest_main)
 bondsim_defaults(test_mesh_mass_properties)
 gtest_discover_tests(test_mesh_mass_properties DISCOVERY_TIMEOUT 60)
+
+# The contact queries on FCL (bondsim_geometry_collision) against hand geometry, and
+# the manifold reduction.
+add_executable(test_contact_geometry test_contact_pairs.cpp test_contact_manifold.cpp)
+target_include_directories(test_contact_geometry PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_contact_geometry PRIVATE bondsim_geometry_collision GTest::gtest_main)
+bondsim_defaults(test_contact_geometry)
+gtest_discover_tests(test_contact_geometry DISCOVERY_TIMEOUT 60)

@@ -48,3 +48,15 @@ target_compile_definitions(test_visual_cli PRIVATE ${visual_test_defs}
 add_dependencies(test_visual_cli bondsim-visual)
 bondsim_defaults(test_visual_cli)
 gtest_discover_tests(test_visual_cli DISCOVERY_TIMEOUT 60)
+
+# The Contact statement and the contact queries of a scene (SceneContacts, on FCL): the
+# paper's V1 pendulum against the closed form, and the statement's errors.
+add_executable(test_visual_contacts
+  test_contact_statement.cpp
+  test_contacts_pendulum.cpp
+)
+target_include_directories(test_visual_contacts PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_visual_contacts PRIVATE bondsim_visual_contacts bondsim_test_support GTest::gtest_main)
+target_compile_definitions(test_visual_contacts PRIVATE ${visual_test_defs})
+bondsim_defaults(test_visual_contacts)
+gtest_discover_tests(test_visual_contacts DISCOVERY_TIMEOUT 60)

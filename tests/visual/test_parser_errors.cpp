@@ -27,10 +27,10 @@ std::string error_of(const std::string& text) {
 TEST(ParserErrors, UnknownKeyword) {
   EXPECT_EQ(error_of("Project P;\n  Cuboid A 1 2 3;"),
             "t.scn:2:3: error: unknown keyword 'Cuboid', expected a statement: Project, Robot, "
-            "cube, cylinder, sphere, cone, prism, module, Part, Set, Render or Probe");
+            "cube, cylinder, sphere, cone, prism, module, Part, Set, Render, Probe or Contact");
   EXPECT_EQ(error_of("Project P;\n12 ;"),
             "t.scn:2:1: error: '12', expected a statement: Project, Robot, cube, cylinder, "
-            "sphere, cone, prism, module, Part, Set, Render or Probe");
+            "sphere, cone, prism, module, Part, Set, Render, Probe or Contact");
 }
 
 TEST(ParserErrors, BadNumbers) {

@@ -6,8 +6,9 @@ add_executable(bondsim-visual
   number_format.cpp
   cmd_check.cpp
   cmd_probe.cpp
+  cmd_contacts.cpp
   cmd_render.cpp
   cmd_serve.cpp
 )
-target_link_libraries(bondsim-visual PRIVATE bondsim_visual_scene bondsim_visual_render bondsim_visual_serve CLI11::CLI11)
+target_link_libraries(bondsim-visual PRIVATE bondsim_visual_scene bondsim_visual_contacts bondsim_visual_render bondsim_visual_serve CLI11::CLI11)
 bondsim_defaults(bondsim-visual)

@@ -12,6 +12,7 @@ namespace bondsim::visual::cli {
 
 void add_check_command(CLI::App& app);   // cmd_check.cpp: print the model
 void add_probe_command(CLI::App& app);   // cmd_probe.cpp: probe coordinates at a pose
+void add_contacts_command(CLI::App& app);  // cmd_contacts.cpp: contact points at a pose
 void add_render_command(CLI::App& app);  // cmd_render.cpp (visual-render): PNG frames
 // cmd_serve.cpp (cosim): the co-simulation server; its exit status goes to exit_code.
 void add_serve_command(CLI::App& app, int& exit_code);

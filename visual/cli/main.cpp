@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   cli::add_check_command(app);
   cli::add_probe_command(app);
+  cli::add_contacts_command(app);
   cli::add_render_command(app);
   int exit_code = 0;  // set by subcommands that end with a status of their own
   cli::add_serve_command(app, exit_code);

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "geometry/collision/collision_shape.h"
+
 namespace bondsim::visual {
 
 // A triangle mesh with per-vertex normals, in the frame of the body that owns it.
@@ -39,6 +41,9 @@ struct Body {
   int index = 0;
   std::string name;              // "ABB_IRB1600_12#3"
   std::vector<Mesh> meshes;      // already in the body frame (composite transforms applied)
+  // The same geometry as exact shapes for the contact queries (primitives as boxes,
+  // cylinders, ...; parts as their triangle meshes), in the body frame.
+  std::vector<geometry::CollisionShape> collision;
   Eigen::Vector3f color{0.8f, 0.8f, 0.8f};  // clamped to 0..1
   bool rendered = false;         // a Render statement names this body; only rendered
                                  // bodies are drawn (as in the paper's BondSimVisual)
@@ -59,6 +64,17 @@ struct PartFile {
   std::size_t triangles = 0;
 };
 
+// A Contact statement: the pair of bodies whose contact points are queried.  A side
+// named by a set uses only that set's shapes of the body it was added to.
+struct ContactPair {
+  std::string name;              // the statement's name: "Tip"
+  int body_a = 0;                // scene body indices (0 = the system base)
+  int body_b = 0;
+  double margin = 0;             // mm; report contact points when distance < margin
+  std::vector<std::size_t> shapes_a;  // indices into bodies[body_a].collision
+  std::vector<std::size_t> shapes_b;  // indices into bodies[body_b].collision
+};
+
 struct Scene {
   std::string system_name;       // "ABB_IRB1600_12"
   std::string source_file;       // the script it came from
@@ -66,6 +82,7 @@ struct Scene {
   std::vector<Joint> joints;     // joints[k-1] is joint k; chain order
   std::vector<Body> bodies;      // bodies[k] is body k; size == joints.size() + 1
   std::vector<Probe> probes;
+  std::vector<ContactPair> contacts;  // one per Contact statement, in script order
   // Added by the script front end (visual-core); the renderer may ignore both.
   std::vector<PartFile> parts;   // one per Part statement, in script order
   std::vector<std::string> warnings;  // "FILE:LINE:COL: warning: ..." found while building

@@ -8,6 +8,7 @@ add_library(bondsim_visual_script
   parser.cpp
   parse_shapes.cpp
   transform.cpp
+  collision_shapes.cpp
   build_scene.cpp
   load_script.cpp
 )

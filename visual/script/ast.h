@@ -130,7 +130,18 @@ struct ProbeDecl {
   SourceLoc loc;
 };
 
-using Statement = std::variant<ShapeDecl, PartDecl, SetDecl, RenderDecl, ProbeDecl>;
+// "Contact NAME BODY_A BODY_B [margin M] ;": each side a body SYSTEM or SYSTEM#k, or a
+// set added to one.
+struct ContactDecl {
+  std::string name;
+  SourceLoc name_loc;
+  NameRef body_a;
+  NameRef body_b;
+  double margin = 0.0;  // mm
+  SourceLoc loc;
+};
+
+using Statement = std::variant<ShapeDecl, PartDecl, SetDecl, RenderDecl, ProbeDecl, ContactDecl>;
 
 struct Script {
   std::string file;

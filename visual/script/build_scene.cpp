@@ -11,6 +11,8 @@
 #include "visual/mesh/part_search.h"
 #include "visual/mesh/primitives.h"
 #include "geometry/meshfile/triangle_soup.h"
+#include "geometry/topology/mesh_topology.h"
+#include "visual/script/collision_shapes.h"
 #include "visual/script/keywords.h"
 #include "visual/script/transform.h"
 
@@ -60,8 +62,29 @@ struct Item {
   std::string kind;  // "cube", "part", "set", ... for messages
   SourceLoc loc;
   std::vector<Mesh> meshes;  // in the item's own frame
+  std::vector<geometry::CollisionShape> shapes;  // the same, as exact collision geometry
+  // For a set: the sets it holds (directly or through other sets), each with the
+  // indices of its shapes in `shapes`, so that a Contact can name a set.
+  std::map<std::string, std::vector<std::size_t>> nested;
   bool used = false;
 };
+
+// Where a set's shapes went: the body and the indices in its collision list.
+struct Placement {
+  int body = 0;
+  std::vector<std::size_t> shapes;
+};
+
+std::vector<std::size_t> index_range(std::size_t from, std::size_t count) {
+  std::vector<std::size_t> out(count);
+  for (std::size_t i = 0; i < count; ++i) out[i] = from + i;
+  return out;
+}
+
+void append_shifted(std::vector<std::size_t>& dst, const std::vector<std::size_t>& src,
+                    std::size_t offset) {
+  for (std::size_t i : src) dst.push_back(i + offset);
+}
 
 class Builder {
  public:
@@ -72,6 +95,8 @@ class Builder {
     system();
     for (const auto& statement : script_.statements)
       std::visit([this](const auto& s) { statement_(s); }, statement);
+    // A Contact's sides are resolved once every Set has added its shapes.
+    for (const auto* c : contacts_) contact(*c);
     warnings();
     return std::move(scene_);
   }
@@ -165,6 +190,9 @@ class Builder {
     it.kind = to_lower(s.keyword);
     try {
       it.meshes.push_back(std::visit([](const auto& shape) { return make(shape); }, s.shape));
+      it.shapes.push_back(
+          std::visit([](const auto& shape) { return collision_shape(shape); }, s.shape));
+      it.shapes.back().source = it.kind + " '" + s.name + "'";
     } catch (const std::invalid_argument& e) {
       throw ScriptError(s.name_loc, std::string(e.what()) + " in " + it.kind + " '" + s.name +
                                         "', expected " +
@@ -213,7 +241,12 @@ class Builder {
     Item it;
     it.kind = "part";
     try {
-      it.meshes.push_back(load_part_mesh(*file, p.scale));
+      LoadedPart part = load_part(*file, p.scale);
+      it.meshes.push_back(std::move(part.mesh));
+      geometry::CollisionShape shape;
+      shape.geometry = geometry::MeshShape{std::move(part.soup)};
+      shape.source = "part '" + p.name + "'";
+      it.shapes.push_back(std::move(shape));
     } catch (const geometry::MeshFileError& e) {
       // Keep the reader's "<found>, expected <what>", located at the Part statement.
       std::string reason = e.what();
@@ -228,19 +261,37 @@ class Builder {
   void statement_(const ast::SetDecl& s) {
     // Resolve and copy the items first: "Set A add A" is an unknown name for a new A.
     std::vector<Mesh> meshes;
+    std::vector<geometry::CollisionShape> shapes;
+    std::map<std::string, std::vector<std::size_t>> nested;
     for (const auto& si : s.items) {
       Item& it = item(si.ref);
       it.used = true;
       const Eigen::Isometry3d T = evaluate_transform(si.transform);
       for (const auto& m : it.meshes) meshes.push_back(transformed(m, T));
+      const std::size_t offset = shapes.size();
+      for (const auto& shape : it.shapes) {
+        shapes.push_back(shape);
+        shapes.back().local = T * shape.local;
+      }
+      if (it.kind == "set") {
+        append_shifted(nested[si.ref.name], index_range(0, it.shapes.size()), offset);
+        for (const auto& [name, indices] : it.nested) append_shifted(nested[name], indices, offset);
+      }
     }
     const ast::NameRef& target = s.target;
     if (target.name == scene_.system_name || target.body_index) {
       const int k = body(target);
       if (first_use_[static_cast<std::size_t>(k)].line == 0)
         first_use_[static_cast<std::size_t>(k)] = target.loc;
-      auto& dst = scene_.bodies[static_cast<std::size_t>(k)].meshes;
-      for (auto& m : meshes) dst.push_back(std::move(m));
+      Body& b = scene_.bodies[static_cast<std::size_t>(k)];
+      for (auto& m : meshes) b.meshes.push_back(std::move(m));
+      const std::size_t offset = b.collision.size();
+      for (auto& shape : shapes) b.collision.push_back(std::move(shape));
+      for (const auto& [name, indices] : nested) {
+        Placement placement{k, {}};
+        append_shifted(placement.shapes, indices, offset);
+        placements_[name].push_back(std::move(placement));
+      }
       return;
     }
     if (const auto it = items_.find(target.name); it != items_.end()) {
@@ -248,12 +299,18 @@ class Builder {
         throw ScriptError(target.loc, "'" + target.text + "', a " + it->second.kind + " (at " +
                                           at(it->second.loc) +
                                           "), expected a set name (new, or a set to add to)");
-      for (auto& m : meshes) it->second.meshes.push_back(std::move(m));
+      Item& set = it->second;
+      for (auto& m : meshes) set.meshes.push_back(std::move(m));
+      const std::size_t offset = set.shapes.size();
+      for (auto& shape : shapes) set.shapes.push_back(std::move(shape));
+      for (const auto& [name, indices] : nested) append_shifted(set.nested[name], indices, offset);
       return;
     }
     Item set;
     set.kind = "set";
     set.meshes = std::move(meshes);
+    set.shapes = std::move(shapes);
+    set.nested = std::move(nested);
     declare(target.name, target.loc, std::move(set));
   }
 
@@ -275,6 +332,85 @@ class Builder {
     probe.local = evaluate_transform(p.local);
     probe.refer = p.refer ? body(*p.refer) : 0;
     scene_.probes.push_back(std::move(probe));
+  }
+
+  void statement_(const ast::ContactDecl& c) {
+    for (const auto* other : contacts_)
+      if (other->name == c.name)
+        throw ScriptError(c.name_loc, "second contact '" + c.name + "' (the first is at " +
+                                          at(other->name_loc) + "), expected a new contact name");
+    contacts_.push_back(&c);
+  }
+
+  // One side of a Contact: a body (all its shapes) or a set added to one body (the
+  // shapes it brought).
+  std::pair<int, std::vector<std::size_t>> contact_side(const ast::NameRef& ref,
+                                                        const std::string& contact_name) {
+    const std::string expected = "expected a body " + body_range() + ", or a set added to one";
+    if (ref.name == scene_.system_name || ref.body_index) {
+      const int k = body(ref);
+      const Body& b = scene_.bodies[static_cast<std::size_t>(k)];
+      if (b.collision.empty())
+        throw ScriptError(ref.loc, "body '" + b.name + "' with no geometry (no Set adds to it) in contact '" +
+                                       contact_name + "', expected a body with shapes or parts");
+      return {k, index_range(0, b.collision.size())};
+    }
+    const auto it = items_.find(ref.name);
+    if (it == items_.end())
+      throw ScriptError(ref.loc, "unknown name '" + ref.text + "' in contact '" + contact_name + "', " + expected,
+                        suggestion(ref.name, known_names()));
+    if (it->second.kind != "set")
+      throw ScriptError(ref.loc, "'" + ref.text + "', a " + it->second.kind + " in contact '" +
+                                     contact_name + "', " + expected);
+    const auto placed = placements_.find(ref.name);
+    if (placed == placements_.end())
+      throw ScriptError(ref.loc, "set '" + ref.text + "' in contact '" + contact_name +
+                                     "' is not added to a body, expected a set added to a body");
+    std::vector<std::size_t> shapes;
+    const int k = placed->second.front().body;
+    for (const auto& p : placed->second) {
+      if (p.body != k)
+        throw ScriptError(ref.loc, "set '" + ref.text + "' in contact '" + contact_name +
+                                       "' is added to two bodies, '" + body_name(k) + "' and '" +
+                                       body_name(p.body) + "', expected a set added to one body");
+      shapes.insert(shapes.end(), p.shapes.begin(), p.shapes.end());
+    }
+    return {k, shapes};
+  }
+
+  // A mesh in a contact must bound a solid, or its depth means nothing.
+  void require_closed(const ast::NameRef& ref, const std::string& contact_name, int k,
+                      const std::vector<std::size_t>& shapes) {
+    for (std::size_t i : shapes) {
+      const auto& shape = scene_.bodies[static_cast<std::size_t>(k)].collision[i];
+      const auto* mesh = std::get_if<geometry::MeshShape>(&shape.geometry);
+      if (!mesh) continue;
+      try {
+        geometry::closed_shells(*mesh->soup);
+      } catch (const geometry::MeshError& e) {
+        std::string reason = e.what();
+        if (const auto pos = reason.find(": error: "); pos != std::string::npos)
+          reason = reason.substr(pos + 9);
+        throw ScriptError(ref.loc, shape.source + " in contact '" + contact_name +
+                                       "' is not a closed surface: " + reason);
+      }
+    }
+  }
+
+  void contact(const ast::ContactDecl& c) {
+    ContactPair pair;
+    pair.name = c.name;
+    pair.margin = c.margin;
+    std::tie(pair.body_a, pair.shapes_a) = contact_side(c.body_a, c.name);
+    std::tie(pair.body_b, pair.shapes_b) = contact_side(c.body_b, c.name);
+    if (pair.body_a == pair.body_b)
+      throw ScriptError(c.body_b.loc, "'" + c.body_b.text + "' on body '" + body_name(pair.body_b) +
+                                          "' like '" + c.body_a.text + "' in contact '" + c.name +
+                                          "', expected two different bodies (one body's shapes "
+                                          "never move apart)");
+    require_closed(c.body_a, c.name, pair.body_a, pair.shapes_a);
+    require_closed(c.body_b, c.name, pair.body_b, pair.shapes_b);
+    scene_.contacts.push_back(std::move(pair));
   }
 
   void warn(const SourceLoc& loc, const std::string& text) {
@@ -303,6 +439,8 @@ class Builder {
   Scene scene_;
   std::map<std::string, Item> items_;
   std::optional<PartSearchPath> search_path_;
+  std::map<std::string, std::vector<Placement>> placements_;  // set name -> where it went
+  std::vector<const ast::ContactDecl*> contacts_;  // in script order, resolved at the end
   std::vector<SourceLoc> first_use_;   // first Set adding to each body
   std::vector<SourceLoc> render_loc_;  // Render naming each body
 };

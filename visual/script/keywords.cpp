@@ -14,16 +14,16 @@ std::string to_lower(std::string_view s) {
 }
 
 bool is_statement_keyword(std::string_view word) {
-  static constexpr std::array<std::string_view, 13> kKeywords = {
+  static constexpr std::array<std::string_view, 14> kKeywords = {
       "project", "robot", "joint", "cube", "cylinder", "sphere", "cone",
-      "prism", "module", "part", "set", "render", "probe"};
+      "prism", "module", "part", "set", "render", "probe", "contact"};
   const std::string lower = to_lower(word);
   return std::find(kKeywords.begin(), kKeywords.end(), lower) != kKeywords.end();
 }
 
 const char* statement_keyword_list() {
-  return "Project, Robot, cube, cylinder, sphere, cone, prism, module, Part, Set, Render or "
-         "Probe";
+  return "Project, Robot, cube, cylinder, sphere, cone, prism, module, Part, Set, Render, "
+         "Probe or Contact";
 }
 
 }  // namespace bondsim::visual

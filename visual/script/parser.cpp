@@ -45,13 +45,14 @@ class Parser {
         script.statements.emplace_back(parse_shape(in_, kw));
       } else if (kw == "part") {
         script.statements.emplace_back(parse_part());
-      } else if (kw == "set" || kw == "render" || kw == "probe") {
+      } else if (kw == "set" || kw == "render" || kw == "probe" || kw == "contact") {
         if (!have_system)
           in_.fail(t, "a Project or Robot statement before it (" + t.text +
                    " names the bodies of the system)");
         if (kw == "set") script.statements.emplace_back(parse_set());
         if (kw == "render") script.statements.emplace_back(parse_render());
         if (kw == "probe") script.statements.emplace_back(parse_probe());
+        if (kw == "contact") script.statements.emplace_back(parse_contact());
       } else {
         throw ScriptError(t.loc, "unknown keyword '" + t.text + "', expected a statement: " +
                                      statement_keyword_list());
@@ -224,6 +225,29 @@ class Parser {
                                key.text + " statement begun at " + line_col(key.loc));
     in_.next();
     return p;
+  }
+
+  ast::ContactDecl parse_contact() {
+    const Token& key = in_.next();
+    ast::ContactDecl c;
+    c.loc = key.loc;
+    c.name_loc = in_.peek().loc;
+    c.name = in_.declared_name("a contact name after 'Contact'");
+    const std::string side = "a body SYSTEM or SYSTEM#k, or a set added to one";
+    c.body_a = in_.name_ref(side + " (the contact's body A)");
+    c.body_b = in_.name_ref(side + " (the contact's body B)");
+    bool has_margin = false;
+    if (in_.at_word("margin")) {
+      has_margin = true;
+      in_.next();
+      c.margin = in_.non_negative(
+          "margin: the distance (mm) below which contact points are reported");
+    }
+    if (in_.peek().kind != TokenKind::Semicolon)
+      in_.fail(in_.peek(), std::string(has_margin ? "';'" : "'margin' or ';'") + " to end the " +
+                               key.text + " statement begun at " + line_col(key.loc));
+    in_.next();
+    return c;
   }
 
   TokenCursor in_;

@@ -1,0 +1,188 @@
+#include "geometry/collision/pair_query.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include "geometry/collision/manifold.h"
+
+namespace bondsim::geometry {
+
+namespace {
+
+// Enough for every triangle pair of two meshes resting on each other (FCL stops
+// collecting at this count); the manifold keeps four of them.
+constexpr std::size_t kMaxContacts = 100000;
+
+struct ShapePairResult {
+  double distance = std::numeric_limits<double>::infinity();
+  ContactPoint nearest;                 // when distance > 0
+  std::vector<ContactPoint> contacts;   // when distance <= 0
+};
+
+// The frame the FCL call is made in.  FCL 0.7's generic GJK/EPA contact returns its
+// normal in the first shape's local frame, and its shape-triangle contact in the
+// shape's: calling in the frame of the (first) primitive makes those frames the call's
+// own, and the results are mapped back to the root frame afterwards.
+Eigen::Isometry3d call_frame(const FclShape& a, const Eigen::Isometry3d& ta, const FclShape& b,
+                             const Eigen::Isometry3d& tb) {
+  if (!a.is_mesh) return ta;
+  if (!b.is_mesh) return tb;
+  return Eigen::Isometry3d::Identity();
+}
+
+// FCL 0.7 computes the contacts of these primitive pairs in closed form (box-box
+// clips faces and gives up to 8 points with exact depths); every other primitive pair
+// goes through its GJK/EPA, whose depth was measured wrong by up to 99% on the
+// pendulum's cylinder against the ground block (0.03 mm for 2.09 mm, with both of its
+// solvers), so those pairs take libccd's signed distance instead (exact there).
+bool closed_form_collide(const FclShape& a, const FclShape& b) {
+  const auto ta = a.geometry->getNodeType();
+  const auto tb = b.geometry->getNodeType();
+  if (ta == fcl::GEOM_BOX && tb == fcl::GEOM_BOX) return true;
+  auto sphere_with = [](fcl::NODE_TYPE s, fcl::NODE_TYPE o) {
+    return s == fcl::GEOM_SPHERE && (o == fcl::GEOM_SPHERE || o == fcl::GEOM_BOX ||
+                                     o == fcl::GEOM_CYLINDER || o == fcl::GEOM_CAPSULE);
+  };
+  return sphere_with(ta, tb) || sphere_with(tb, ta);
+}
+
+// The signed distance of two primitives by FCL's libccd path (GJK, then EPA refined to
+// the exact witness points for penetration): one point, its depth exact where FCL's
+// own EPA is not.
+ContactPoint signed_distance_point(const FclShape& a, const fcl::Transform3d& fa, const FclShape& b,
+                                   const fcl::Transform3d& fb, const Eigen::Isometry3d& frame) {
+  fcl::DistanceRequestd req;
+  req.enable_nearest_points = true;
+  req.enable_signed_distance = true;
+  req.gjk_solver_type = fcl::GST_LIBCCD;
+  req.distance_tolerance = kDistanceTolerance;
+  fcl::DistanceResultd res;
+  fcl::distance(a.geometry.get(), fa, b.geometry.get(), fb, req, res);
+  ContactPoint p;
+  p.distance = res.min_distance;
+  p.on_a = frame * res.nearest_points[0];
+  p.on_b = frame * res.nearest_points[1];
+  // Penetrating, A's deepest point lies inside B beyond B's point: the normal from A
+  // towards B runs from on_b to on_a.
+  const Eigen::Vector3d d = p.distance < 0 ? Eigen::Vector3d(p.on_a - p.on_b)
+                                           : Eigen::Vector3d(p.on_b - p.on_a);
+  if (d.norm() > 0) p.normal = d.normalized();
+  return p;
+}
+
+// FCL 0.7 (GST_INDEP) contact conventions, measured (tests/geometry/test_contact_pairs
+// checks each path against hand geometry):
+//   primitive-primitive: normal from o1 to o2; depth > 0 for the closed-form pairs
+//     (box-box, sphere-box, ...), < 0 for the generic EPA; position midway between the
+//     two surfaces;
+//   mesh-primitive, either order: normal from the primitive towards the mesh, depth < 0,
+//     position midway;
+//   mesh-mesh: normal from o1 to o2, depth > 0, position a corner of the triangles'
+//     intersection, taken as midway (so the witness points are within depth/2 along
+//     the normal of the surfaces).
+ContactPoint from_fcl_contact(const fcl::Contactd& c, const FclShape& a, const FclShape& b,
+                              const Eigen::Isometry3d& frame) {
+  Eigen::Vector3d n = frame.linear() * c.normal;
+  if (a.is_mesh && !b.is_mesh) n = -n;
+  const double norm = n.norm();
+  if (norm > 0) n /= norm;
+  const double depth = std::abs(c.penetration_depth);
+  const Eigen::Vector3d mid = frame * c.pos;
+  ContactPoint p;
+  p.distance = -depth;
+  p.normal = n;
+  p.on_a = mid + 0.5 * depth * n;
+  p.on_b = mid - 0.5 * depth * n;
+  return p;
+}
+
+ShapePairResult query_shapes(const FclShape& a, const Eigen::Isometry3d& pose_a, const FclShape& b,
+                             const Eigen::Isometry3d& pose_b) {
+  const Eigen::Isometry3d ta = pose_a * a.local;
+  const Eigen::Isometry3d tb = pose_b * b.local;
+  const Eigen::Isometry3d frame = call_frame(a, ta, b, tb);
+  const Eigen::Isometry3d inv = frame.inverse();
+  const fcl::Transform3d fa(inv * ta);
+  const fcl::Transform3d fb(inv * tb);
+
+  ShapePairResult r;
+  fcl::DistanceRequestd dreq;
+  dreq.enable_nearest_points = true;
+  dreq.gjk_solver_type = fcl::GST_INDEP;
+  dreq.distance_tolerance = kDistanceTolerance;
+  fcl::DistanceResultd dres;
+  fcl::distance(a.geometry.get(), fa, b.geometry.get(), fb, dreq, dres);
+  if (dres.min_distance > 0) {
+    r.distance = dres.min_distance;
+    r.nearest.distance = dres.min_distance;
+    r.nearest.on_a = frame * dres.nearest_points[0];
+    r.nearest.on_b = frame * dres.nearest_points[1];
+    const Eigen::Vector3d d = r.nearest.on_b - r.nearest.on_a;
+    if (d.norm() > 0) r.nearest.normal = d.normalized();
+    return r;
+  }
+
+  const bool primitives = !a.is_mesh && !b.is_mesh;
+  if (primitives && !closed_form_collide(a, b)) {
+    r.contacts.push_back(signed_distance_point(a, fa, b, fb, frame));
+    r.distance = r.contacts.front().distance;
+    return r;
+  }
+
+  fcl::CollisionRequestd creq(kMaxContacts, true);
+  creq.gjk_solver_type = fcl::GST_INDEP;
+  fcl::CollisionResultd cres;
+  fcl::collide(a.geometry.get(), fa, b.geometry.get(), fb, creq, cres);
+  for (std::size_t i = 0; i < cres.numContacts(); ++i)
+    r.contacts.push_back(from_fcl_contact(cres.getContact(i), a, b, frame));
+  if (r.contacts.empty()) {
+    // Touching with no overlap to report: one point at distance 0, the normal from A's
+    // shape centre towards B's (the surfaces meet, their nearest points coincide).
+    ContactPoint p;
+    p.distance = 0;
+    p.on_a = frame * dres.nearest_points[0];
+    p.on_b = p.on_a;
+    const Eigen::Vector3d d = tb.translation() - ta.translation();
+    if (d.norm() > 0) p.normal = d.normalized();
+    r.contacts.push_back(p);
+  }
+  r.distance = r.contacts.front().distance;
+  for (const auto& c : r.contacts) r.distance = std::min(r.distance, c.distance);
+  return r;
+}
+
+}  // namespace
+
+std::vector<ContactPoint> query_contacts(const std::vector<FclShape>& a,
+                                         const Eigen::Isometry3d& pose_a,
+                                         const std::vector<FclShape>& b,
+                                         const Eigen::Isometry3d& pose_b, double margin) {
+  if (a.empty() || b.empty())
+    throw std::invalid_argument("query_contacts: a body with no collision shapes");
+  std::vector<ShapePairResult> results;
+  results.reserve(a.size() * b.size());
+  double least = std::numeric_limits<double>::infinity();
+  std::size_t least_index = 0;
+  for (const auto& sa : a)
+    for (const auto& sb : b) {
+      results.push_back(query_shapes(sa, pose_a, sb, pose_b));
+      if (results.back().distance < least) {
+        least = results.back().distance;
+        least_index = results.size() - 1;
+      }
+    }
+  if (least > 0 && least >= margin) return {results[least_index].nearest};
+
+  std::vector<ContactPoint> candidates;
+  for (const auto& r : results) {
+    if (r.distance <= 0) candidates.insert(candidates.end(), r.contacts.begin(), r.contacts.end());
+    else if (r.distance < margin) candidates.push_back(r.nearest);
+  }
+  return reduce_manifold(candidates);
+}
+
+}  // namespace bondsim::geometry
