@@ -41,8 +41,9 @@ bondsim_defaults(test_visual_kinematics)
 gtest_discover_tests(test_visual_kinematics DISCOVERY_TIMEOUT 60)
 
 # Runs the real program; the path comes in as a definition so the test needs no PATH.
-add_executable(test_visual_cli test_cli.cpp)
-target_link_libraries(test_visual_cli PRIVATE bondsim_test_support GTest::gtest_main)
+add_executable(test_visual_cli test_cli.cpp test_cli_contacts.cpp)
+target_include_directories(test_visual_cli PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_visual_cli PRIVATE bondsim_geometry bondsim_test_support GTest::gtest_main)
 target_compile_definitions(test_visual_cli PRIVATE ${visual_test_defs}
   BONDSIM_VISUAL_EXE="$<TARGET_FILE:bondsim-visual>")
 add_dependencies(test_visual_cli bondsim-visual)
