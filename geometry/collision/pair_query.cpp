@@ -37,8 +37,10 @@ Eigen::Isometry3d call_frame(const FclShape& a, const Eigen::Isometry3d& ta, con
 // FCL 0.7 computes the contacts of these primitive pairs in closed form (box-box
 // clips faces and gives up to 8 points with exact depths); every other primitive pair
 // goes through its GJK/EPA, whose depth was measured wrong by up to 99% on the
-// pendulum's cylinder against the ground block (0.03 mm for 2.09 mm, with both of its
-// solvers), so those pairs take libccd's signed distance instead (exact there).
+// pendulum's cylinder against the ground block (0.03 mm for 2.09 mm; its direction was
+// right to 3e-6).  FCL's libccd signed distance is exact there but aborts the process
+// on an assertion inside libfcl for some penetrating cylinders and cones on a box, so
+// those pairs take separating_depth below.
 bool closed_form_collide(const FclShape& a, const FclShape& b) {
   const auto ta = a.geometry->getNodeType();
   const auto tb = b.geometry->getNodeType();
@@ -50,27 +52,104 @@ bool closed_form_collide(const FclShape& a, const FclShape& b) {
   return sphere_with(ta, tb) || sphere_with(tb, ta);
 }
 
-// The signed distance of two primitives by FCL's libccd path (GJK, then EPA refined to
-// the exact witness points for penetration): one point, its depth exact where FCL's
-// own EPA is not.
-ContactPoint signed_distance_point(const FclShape& a, const fcl::Transform3d& fa, const FclShape& b,
-                                   const fcl::Transform3d& fb, const Eigen::Isometry3d& frame) {
+// Bounds of a shape's support along n: its local bounding box's corners, placed.
+void support_range(const FclShape& s, const fcl::Transform3d& t, const Eigen::Vector3d& n,
+                   double& lo, double& hi) {
+  const auto& box = s.geometry->aabb_local;
+  lo = std::numeric_limits<double>::infinity();
+  hi = -lo;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d corner((i & 1) ? box.max_.x() : box.min_.x(),
+                                 (i & 2) ? box.max_.y() : box.min_.y(),
+                                 (i & 4) ? box.max_.z() : box.min_.z());
+    const double v = (t * corner).dot(n);
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+}
+
+// The penetration of two convex primitives from FCL's exact distance.  Moved back
+// against a direction n by s (A's placement shifted by -s n), the two separate once s
+// passes their overlap along n; the least such s, found by bisection and a secant step
+// on FCL's distance (exact when apart), is a translation that separates them, so an
+// upper bound of the penetration depth, reached along the best direction.  The
+// directions tried: FCL's EPA normal, whose direction is good where its depth is not,
+// then the normal of the nearest points found, a few times; the least s wins, with the
+// witness points found there (A's moved back).
+struct Separation {
+  double s = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d on_a = Eigen::Vector3d::Zero();
+  Eigen::Vector3d on_b = Eigen::Vector3d::Zero();
+  Eigen::Vector3d next = Eigen::Vector3d::Zero();
+};
+
+Separation separate_along(const FclShape& a, const fcl::Transform3d& fa, const FclShape& b,
+                          const fcl::Transform3d& fb, const Eigen::Vector3d& n) {
   fcl::DistanceRequestd req;
   req.enable_nearest_points = true;
-  req.enable_signed_distance = true;
-  req.gjk_solver_type = fcl::GST_LIBCCD;
+  req.gjk_solver_type = fcl::GST_INDEP;
   req.distance_tolerance = kDistanceTolerance;
+  auto apart = [&](double s, fcl::DistanceResultd& res) {
+    fcl::Transform3d moved = fa;
+    moved.pretranslate(-s * n);
+    res = fcl::DistanceResultd();
+    fcl::distance(a.geometry.get(), moved, b.geometry.get(), fb, req, res);
+    return res.min_distance > 0 && (res.nearest_points[1] - res.nearest_points[0]).norm() > 0;
+  };
+  double a_lo = 0, a_hi = 0, b_lo = 0, b_hi = 0;
+  support_range(a, fa, n, a_lo, a_hi);
+  support_range(b, fb, n, b_lo, b_hi);
+  const double extent = std::max(a_hi - a_lo, b_hi - b_lo);
+  const double fine = 1e-12 * extent;  // the gap left at the separating s
+  double inside = 0, outside = std::max(a_hi - b_lo, 0.0) + 1e-6 * extent;
+  Separation out;
   fcl::DistanceResultd res;
-  fcl::distance(a.geometry.get(), fa, b.geometry.get(), fb, req, res);
+  if (!apart(outside, res)) return out;
+  for (int step = 0; step < 100 && res.min_distance > fine && outside - inside > fine; ++step) {
+    const Eigen::Vector3d gap = res.nearest_points[1] - res.nearest_points[0];
+    // Secant step: the gap closes at n . gap-direction per unit of s (flat contact).
+    const double rate = std::max(n.dot(gap.normalized()), 1e-3);
+    const double guess = outside - res.min_distance / rate;
+    const double trial = guess > inside && guess < outside ? guess : 0.5 * (inside + outside);
+    fcl::DistanceResultd at;
+    if (apart(trial, at)) {
+      outside = trial;
+      res = at;
+    } else {
+      inside = trial;
+    }
+  }
+  const Eigen::Vector3d gap = res.nearest_points[1] - res.nearest_points[0];
+  out.s = outside;  // apart by at most `fine` there: an upper bound, not a guess
+  out.on_a = res.nearest_points[0] + outside * n;
+  out.on_b = res.nearest_points[1];
+  out.next = gap.normalized();
+  return out;
+}
+
+ContactPoint separating_depth(const FclShape& a, const fcl::Transform3d& fa, const FclShape& b,
+                              const fcl::Transform3d& fb, const Eigen::Vector3d& epa_normal,
+                              const Eigen::Isometry3d& frame) {
+  Separation best;
+  Eigen::Vector3d best_n = epa_normal;
+  // The EPA normal's sign was seen both ways on the pendulum's rod: both are tried.
+  for (const Eigen::Vector3d& start : {Eigen::Vector3d(epa_normal), Eigen::Vector3d(-epa_normal)}) {
+    Eigen::Vector3d n = start;
+    for (int k = 0; k < 4; ++k) {
+      const Separation sep = separate_along(a, fa, b, fb, n);
+      if (sep.s < best.s) {
+        best = sep;
+        best_n = n;
+      }
+      if (!std::isfinite(sep.s) || (sep.next - n).norm() < 1e-12) break;
+      n = sep.next;
+    }
+  }
   ContactPoint p;
-  p.distance = res.min_distance;
-  p.on_a = frame * res.nearest_points[0];
-  p.on_b = frame * res.nearest_points[1];
-  // Penetrating, A's deepest point lies inside B beyond B's point: the normal from A
-  // towards B runs from on_b to on_a.
-  const Eigen::Vector3d d = p.distance < 0 ? Eigen::Vector3d(p.on_a - p.on_b)
-                                           : Eigen::Vector3d(p.on_b - p.on_a);
-  if (d.norm() > 0) p.normal = d.normalized();
+  p.distance = std::isfinite(best.s) ? -best.s : 0;
+  p.on_a = frame * best.on_a;
+  p.on_b = frame * best.on_b;
+  p.normal = frame.linear() * best_n;
   return p;
 }
 
@@ -126,19 +205,22 @@ ShapePairResult query_shapes(const FclShape& a, const Eigen::Isometry3d& pose_a,
     return r;
   }
 
-  const bool primitives = !a.is_mesh && !b.is_mesh;
-  if (primitives && !closed_form_collide(a, b)) {
-    r.contacts.push_back(signed_distance_point(a, fa, b, fb, frame));
-    r.distance = r.contacts.front().distance;
-    return r;
-  }
-
   fcl::CollisionRequestd creq(kMaxContacts, true);
   creq.gjk_solver_type = fcl::GST_INDEP;
   fcl::CollisionResultd cres;
   fcl::collide(a.geometry.get(), fa, b.geometry.get(), fb, creq, cres);
-  for (std::size_t i = 0; i < cres.numContacts(); ++i)
+  const bool refine = !a.is_mesh && !b.is_mesh && !closed_form_collide(a, b);
+  for (std::size_t i = 0; i < cres.numContacts(); ++i) {
+    if (refine) {
+      // The call frame is A's: FCL's EPA normal is in it already.
+      const Eigen::Vector3d n = cres.getContact(i).normal;
+      if (n.norm() > 0) {
+        r.contacts.push_back(separating_depth(a, fa, b, fb, n.normalized(), frame));
+        continue;
+      }
+    }
     r.contacts.push_back(from_fcl_contact(cres.getContact(i), a, b, frame));
+  }
   if (r.contacts.empty()) {
     // Touching with no overlap to report: one point at distance 0, the normal from A's
     // shape centre towards B's (the surfaces meet, their nearest points coincide).

@@ -8,8 +8,11 @@
 //   - penetrating or touching (distance <= 0; FCL's mesh distance gives -1 or 0 there,
 //     with no depth): FCL collide with contacts, each point's distance = -depth, for
 //     meshes and for the primitive pairs FCL solves in closed form (box-box,
-//     sphere-box, sphere-sphere, sphere-cylinder); FCL's libccd signed distance (one
-//     point, exact depth and witness points) for the other primitive pairs.
+//     sphere-box, sphere-sphere, sphere-cylinder); for the other primitive pairs FCL's
+//     EPA gives the direction and FCL's distance the depth, as the least separating
+//     translation (pair_query.cpp; measured 1e-9 mm for a cone or frustum on a face,
+//     2.6e-4 mm for the pendulum's rod rim on the ground block's edge, where GJK's
+//     distance near zero decides).
 // FCL 0.7's conventions differ by path (see pair_query.cpp); this file turns them into
 // one: depth >= 0, normal from A to B in the root frame, on_a the deepest point of A
 // (inside B), on_b the deepest point of B, on_b = on_a - depth * normal.

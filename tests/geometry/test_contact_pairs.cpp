@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "geometry/collision/fcl_shape.h"
@@ -131,9 +132,12 @@ TEST(ContactPairs, CylinderLyingOnTheGround) {
     at.translation().z() = 10 + gap;
     const auto r = bg::query_contacts({cyl}, at, {ground()}, Isometry3d::Identity(), 0);
     ASSERT_GE(r.size(), 1u) << gap;
-    EXPECT_NEAR(r[0].distance, gap, kTol) << gap;
+    // Penetrating, a cylinder on a box takes the separating translation: measured
+    // 2.3e-8 mm off here (the GJK distance near zero decides it), 1e-7 allowed.
+    const double tol = gap > 0 ? kTol : 1e-7;
+    EXPECT_NEAR(r[0].distance, gap, tol) << gap;
     expect_near(r[0].normal, -Vector3d::UnitZ(), 1e-9);
-    EXPECT_NEAR(r[0].on_a.z(), gap, kTol);  // the cylinder's lowest line
+    EXPECT_NEAR(r[0].on_a.z(), gap, tol);  // the cylinder's lowest line
     EXPECT_NEAR(r[0].on_b.z(), 0.0, kTol);  // the ground's face
     // On the line of the cylinder's bottom, within its length.
     const Vector3d axis = at.linear() * Vector3d::UnitZ();
@@ -203,4 +207,26 @@ TEST(ContactPairs, BadInput) {
                std::invalid_argument);
   EXPECT_THROW(shape(bg::BoxShape{Vector3d(1, 0, 1)}), std::invalid_argument);
   EXPECT_THROW(shape(bg::MeshShape{std::make_shared<const bg::TriangleSoup>()}), std::invalid_argument);
+}
+
+TEST(ContactPairs, ConeAndConvexStandingInTheGround) {
+  // A pointed cone (radius 10, height 30) on its base, and a convex square frustum,
+  // 0.5 mm into the ground: the depth is 0.5, the normal straight down.  These pairs
+  // take the separating translation (pair_query.cpp); measured error 3e-8 mm here.
+  bg::ConvexShape frustum;
+  for (const double z : {0.0, 12.0})
+    for (const auto& [x, y] : {std::pair{1.0, 1.0}, {-1.0, 1.0}, {-1.0, -1.0}, {1.0, -1.0}})
+      frustum.vertices.emplace_back((z == 0 ? 8 : 4) * x, (z == 0 ? 8 : 4) * y, z);
+  frustum.faces = {{3, 2, 1, 0}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  const std::vector<std::pair<bg::FclShape, double>> shapes = {
+      {shape(bg::ConeShape{10, 30}), 15.0}, {shape(frustum), 0.0}};
+  for (const auto& [s, lift] : shapes) {
+    const auto r = bg::query_contacts({s}, pose({3, 1, lift - 0.5}, 0.2), {ground()}, Isometry3d::Identity(), 0);
+    ASSERT_GE(r.size(), 1u);
+    EXPECT_NEAR(r[0].distance, -0.5, 1e-6);
+    std::printf("separating translation: depth error %.3g mm\n", std::abs(r[0].distance + 0.5));
+    expect_near(r[0].normal, -Vector3d::UnitZ(), 1e-6);
+    EXPECT_NEAR(r[0].on_b.z(), 0.0, 1e-6);
+    EXPECT_NEAR(r[0].on_a.z(), -0.5, 1e-6);
+  }
 }

@@ -79,10 +79,12 @@ TEST(CliContacts, OneLinePerPointAgainstTheClosedForm) {
     const double q = deg * std::numbers::pi / 180;
     const double d = 173.648 - (-1000 * std::sin(q) + 10.84 * std::cos(q));
     EXPECT_EQ(ls[0].name, "Tip");
-    // Printed with 9 decimals: 1e-6 is the query's accuracy plus the rounding.
-    EXPECT_NEAR(ls[0].d, d, 1e-6) << deg;
-    EXPECT_NEAR(ls[0].v[3], 173.648, 1e-6);            // on the ground's face
-    EXPECT_NEAR(ls[0].v[6], 1.0, 1e-4);                // normal +x, rod to ground
+    // Printed with 9 decimals.  Separated: 1e-6 covers the query (8.8e-9) and the
+    // rounding; penetrating: the separating translation's 5e-4 mm and normal tilt 0.05
+    // (test_contacts_pendulum.cpp states the measurements).
+    EXPECT_NEAR(ls[0].d, d, d > 0 ? 1e-6 : 5e-4) << deg;
+    EXPECT_NEAR(ls[0].v[3], 173.648, 1e-6);                // on the ground's face
+    EXPECT_NEAR(ls[0].v[6], 1.0, d > 0 ? 1e-4 : 0.05);     // normal +x, rod to ground
   }
 }
 

@@ -1,0 +1,161 @@
+// The contact query's time per pair (geometry::query_contacts, what SceneContacts runs
+// for each Contact at each exchange), against the same run's baseline: FCL's bare
+// distance call on the same geometry at the same poses, which is the least any query
+// of the pair must spend.  Primitive pairs (targets: <= 5 us per pair) and the
+// IRB 1600 CAD meshes of ../shared/meshes/abb_irb1600_6_12/ (metres, scaled to mm)
+// against a box (target: <= 50 us per pair); the CAD part is skipped, saying so, when
+// the folder is absent.
+//
+// Each case sweeps 1000 poses (a box or body moving through separated, touching and
+// penetrating placements) `--reps` times per round; the medians are over `--rounds`
+// rounds of the per-query mean.
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <fcl/narrowphase/distance.h>
+
+#include "geometry/collision/fcl_shape.h"
+#include "geometry/collision/pair_query.h"
+#include "geometry/meshfile/read_mesh.h"
+
+namespace bg = bondsim::geometry;
+namespace fs = std::filesystem;
+using Eigen::Isometry3d;
+using Eigen::Vector3d;
+
+namespace {
+
+bg::FclShape shape(bg::ShapeGeometry g, const Isometry3d& local = Isometry3d::Identity()) {
+  bg::CollisionShape s;
+  s.geometry = std::move(g);
+  s.local = local;
+  s.source = "bench";
+  return bg::make_fcl_shape(s);
+}
+
+Isometry3d pose(const Vector3d& t, double angle, const Vector3d& axis) {
+  Isometry3d T = Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+  T.translation() = t;
+  return T;
+}
+
+struct Case {
+  std::string name;
+  bg::FclShape a, b;
+  std::vector<Isometry3d> poses_a;  // B stays at the identity
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Mean microseconds per call of `f(pose)` over the poses, `reps` sweeps.
+double time_per_call(const std::vector<Isometry3d>& poses, int reps,
+                     const std::function<double(const Isometry3d&)>& f, double& sink) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int r = 0; r < reps; ++r)
+    for (const auto& p : poses) sink += f(p);
+  const auto t1 = std::chrono::steady_clock::now();
+  return std::chrono::duration<double, std::micro>(t1 - t0).count() /
+         static_cast<double>(reps * static_cast<int>(poses.size()));
+}
+
+void run_case(const Case& c, int rounds, int reps) {
+  double sink = 0;
+  const fcl::DistanceRequestd req(true, false, 0, 0, bg::kDistanceTolerance, fcl::GST_INDEP);
+  auto bare = [&](const Isometry3d& p) {
+    fcl::DistanceResultd res;
+    const fcl::Transform3d ta(p * c.a.local), tb(c.b.local);
+    return fcl::distance(c.a.geometry.get(), ta, c.b.geometry.get(), tb, req, res);
+  };
+  auto query = [&](const Isometry3d& p) {
+    return bg::query_contacts({c.a}, p, {c.b}, Isometry3d::Identity(), 0).front().distance;
+  };
+  std::fprintf(stderr, "%s\n", c.name.c_str());
+  std::vector<double> base_us, query_us;
+  for (int r = 0; r < rounds; ++r) {
+    base_us.push_back(time_per_call(c.poses_a, reps, bare, sink));
+    query_us.push_back(time_per_call(c.poses_a, reps, query, sink));
+  }
+  int penetrating = 0;
+  for (const auto& p : c.poses_a)
+    if (bg::query_contacts({c.a}, p, {c.b}, Isometry3d::Identity(), 0).front().distance <= 0) ++penetrating;
+  const double q = median(query_us), b = median(base_us);
+  std::printf("%-34s %6zu poses (%4d penetrating)  query %8.2f us  bare FCL distance %8.2f us  ratio %5.2f%s\n",
+              c.name.c_str(), c.poses_a.size(), penetrating, q, b, q / b, sink == 0.123 ? " " : "");
+}
+
+// 1000 poses of A descending through the top face z = 0 of B: from `high` above to
+// `low` (negative: into it), turning about a tilted axis on the way.
+std::vector<Isometry3d> sweep(double high, double low, const Vector3d& centre) {
+  std::vector<Isometry3d> poses;
+  for (int i = 0; i < 1000; ++i) {
+    const double s = i / 999.0;
+    poses.push_back(pose(centre + Vector3d(0, 0, high + (low - high) * s), 0.7 * s,
+                         Vector3d(0.3, 0.5, 1.0)));
+  }
+  return poses;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"contact query time per pair (geometry/collision) against bare FCL distance"};
+  int rounds = 7, reps = 20;
+  std::string shared = "";
+  app.add_option("--rounds", rounds, "rounds (the median is taken over them)")->check(CLI::PositiveNumber);
+  app.add_option("--reps", reps, "sweeps of the 1000 poses per round")->check(CLI::PositiveNumber);
+  app.add_option("--meshes", shared, "the IRB 1600 mesh folder (default ../shared/meshes/abb_irb1600_6_12 beside the source tree)");
+  CLI11_PARSE(app, argc, argv);
+  if (shared.empty()) shared = std::string(BONDSIM_SOURCE_DIR) + "/../shared/meshes/abb_irb1600_6_12";
+
+  // The ground: a 1000 x 1000 x 100 box whose top face is z = 0.
+  const auto ground = shape(bg::BoxShape{Vector3d(1000, 1000, 100)},
+                            pose(Vector3d(0, 0, -50), 0, Vector3d::UnitZ()));
+  std::vector<Case> cases;
+  cases.push_back({"box 40x30x20 - box", shape(bg::BoxShape{Vector3d(40, 30, 20)}), ground, sweep(30, -2, Vector3d::Zero())});
+  cases.push_back({"sphere r10 - box", shape(bg::SphereShape{10}), ground, sweep(30, -2, Vector3d::Zero())});
+  cases.push_back({"cylinder r10.84 l1000 - box", shape(bg::CylinderShape{10.84, 1000}), ground,
+                   sweep(520, 480, Vector3d::Zero())});
+  cases.push_back({"cone r10 l30 - box", shape(bg::ConeShape{10, 30}), ground, sweep(40, 10, Vector3d::Zero())});
+
+  std::printf("primitive pairs (target <= 5 us per pair)\n");
+  for (const auto& c : cases) run_case(c, rounds, reps);
+
+  std::printf("IRB 1600 CAD meshes against the ground box (target <= 50 us per pair)\n");
+  if (!fs::is_directory(shared)) {
+    std::printf("  skipped: %s not found\n", shared.c_str());
+    return 0;
+  }
+  for (const char* link : {"base_link", "link_1", "link_2", "link_3", "link_4", "link_5", "link_6"}) {
+    const fs::path file = fs::path(shared) / (std::string(link) + ".stl");
+    auto soup = std::make_shared<bg::TriangleSoup>(bg::read_mesh(file));
+    Vector3d lo = Vector3d::Constant(1e300), hi = Vector3d::Constant(-1e300);
+    for (auto& p : soup->positions) {
+      p *= 1000.0;  // metres -> mm
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    const std::size_t triangles = soup->triangles.size();
+    const auto mesh = shape(bg::MeshShape{soup});
+    // The link's lowest point from 30 mm above the ground to 2 mm into it.
+    const Vector3d centre(-0.5 * (lo.x() + hi.x()), -0.5 * (lo.y() + hi.y()), -lo.z());
+    run_case({std::string(link) + " (" + std::to_string(triangles) + " triangles) - box", mesh, ground,
+              sweep(30, -2, centre)},
+             rounds, std::max(1, reps / 4));
+  }
+  return 0;
+}
