@@ -84,7 +84,6 @@ void run_case(const Case& c, int rounds, int reps) {
   auto query = [&](const Isometry3d& p) {
     return bg::query_contacts({c.a}, p, {c.b}, Isometry3d::Identity(), 0).front().distance;
   };
-  std::fprintf(stderr, "%s\n", c.name.c_str());
   std::vector<double> base_us, query_us;
   for (int r = 0; r < rounds; ++r) {
     base_us.push_back(time_per_call(c.poses_a, reps, bare, sink));
@@ -129,7 +128,7 @@ int main(int argc, char** argv) {
   cases.push_back({"box 40x30x20 - box", shape(bg::BoxShape{Vector3d(40, 30, 20)}), ground, sweep(30, -2, Vector3d::Zero())});
   cases.push_back({"sphere r10 - box", shape(bg::SphereShape{10}), ground, sweep(30, -2, Vector3d::Zero())});
   cases.push_back({"cylinder r10.84 l1000 - box", shape(bg::CylinderShape{10.84, 1000}), ground,
-                   sweep(520, 480, Vector3d::Zero())});
+                   sweep(500, 420, Vector3d::Zero())});
   cases.push_back({"cone r10 l30 - box", shape(bg::ConeShape{10, 30}), ground, sweep(40, 10, Vector3d::Zero())});
 
   std::printf("primitive pairs (target <= 5 us per pair)\n");
