@@ -14,7 +14,7 @@ add_executable(test_visual_script
   test_transform.cpp
   test_build_scene.cpp
 )
-target_link_libraries(test_visual_script PRIVATE bondsim_visual_scene bondsim_meshfile GTest::gtest_main)
+target_link_libraries(test_visual_script PRIVATE bondsim_visual_scene bondsim_geometry GTest::gtest_main)
 target_compile_definitions(test_visual_script PRIVATE ${visual_test_defs})
 bondsim_defaults(test_visual_script)
 gtest_discover_tests(test_visual_script DISCOVERY_TIMEOUT 60)
@@ -25,7 +25,7 @@ add_executable(test_visual_mesh
   test_normals.cpp
   test_part_search.cpp
 )
-target_link_libraries(test_visual_mesh PRIVATE bondsim_visual_scene bondsim_meshfile GTest::gtest_main)
+target_link_libraries(test_visual_mesh PRIVATE bondsim_visual_scene bondsim_geometry GTest::gtest_main)
 target_compile_definitions(test_visual_mesh PRIVATE ${visual_test_defs})
 bondsim_defaults(test_visual_mesh)
 gtest_discover_tests(test_visual_mesh DISCOVERY_TIMEOUT 60)
@@ -41,10 +41,23 @@ bondsim_defaults(test_visual_kinematics)
 gtest_discover_tests(test_visual_kinematics DISCOVERY_TIMEOUT 60)
 
 # Runs the real program; the path comes in as a definition so the test needs no PATH.
-add_executable(test_visual_cli test_cli.cpp)
-target_link_libraries(test_visual_cli PRIVATE bondsim_test_support GTest::gtest_main)
+add_executable(test_visual_cli test_cli.cpp test_cli_contacts.cpp)
+target_include_directories(test_visual_cli PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_visual_cli PRIVATE bondsim_geometry bondsim_test_support GTest::gtest_main)
 target_compile_definitions(test_visual_cli PRIVATE ${visual_test_defs}
   BONDSIM_VISUAL_EXE="$<TARGET_FILE:bondsim-visual>")
 add_dependencies(test_visual_cli bondsim-visual)
 bondsim_defaults(test_visual_cli)
 gtest_discover_tests(test_visual_cli DISCOVERY_TIMEOUT 60)
+
+# The Contact statement and the contact queries of a scene (SceneContacts, on FCL): the
+# paper's V1 pendulum against the closed form, and the statement's errors.
+add_executable(test_visual_contacts
+  test_contact_statement.cpp
+  test_contacts_pendulum.cpp
+)
+target_include_directories(test_visual_contacts PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_visual_contacts PRIVATE bondsim_visual_contacts bondsim_test_support GTest::gtest_main)
+target_compile_definitions(test_visual_contacts PRIVATE ${visual_test_defs})
+bondsim_defaults(test_visual_contacts)
+gtest_discover_tests(test_visual_contacts DISCOVERY_TIMEOUT 60)
