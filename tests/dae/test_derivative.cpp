@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include "bondsim/dae/derivative.h"
@@ -18,6 +19,13 @@ namespace {
 // magnitude without flaking.
 constexpr double kStep = 1e-5;
 constexpr double kTol = 1e-7;
+// A central difference straddles a kink (abs, min, max, if) only where the switching
+// expression s is within kStep * |grad s| of zero; |grad s| < 5 on the sample box, so
+// samples with |s| < 1e-3 are left out and every other one sees a smooth piece.
+constexpr double kKinkGap = 1e-3;
+// Each piece of a piecewise rule must be sampled this often, or a wrong rule for the
+// piece never seen passes.
+constexpr int kMinSamplesPerPiece = 4;
 
 double eval_at(const ExprPool& p, ExprId e, double t, double x0, double x1, double dx0) {
   const double y[2] = {x0, x1};
@@ -28,6 +36,8 @@ double eval_at(const ExprPool& p, ExprId e, double t, double x0, double x1, doub
 struct Case {
   const char* name;
   ExprId e;
+  // For a piecewise rule: the expression whose sign picks the piece.
+  std::optional<ExprId> piece{};
 };
 
 }  // namespace
@@ -60,10 +70,15 @@ TEST(Derivative, PartialsOfEveryOperatorMatchCentralDifferences) {
       {"sinh", p.unary(Op::Sinh, y)},
       {"cosh", p.unary(Op::Cosh, p.mul(x, dx))},
       {"tanh", p.unary(Op::Tanh, p.sub(x, y))},
-      {"abs", p.unary(Op::Abs, pos)},
-      {"min", p.binary(Op::Min, x, p.add(y, c(5.0)))},
-      {"max", p.binary(Op::Max, x, p.add(y, c(5.0)))},
-      {"select", p.select(p.binary(Op::Gt, y, c(-10.0)), p.mul(x, x), p.mul(y, y))},
+      // Piecewise rules, with arguments that change sign on the box: abs of a negative
+      // argument, min and max taking either operand, and if() taking either branch.
+      {"abs", p.unary(Op::Abs, p.sub(p.mul(x, dx), y)), p.sub(p.mul(x, dx), y)},
+      {"min", p.binary(Op::Min, p.mul(x, t), y), p.sub(p.mul(x, t), y)},
+      {"max", p.binary(Op::Max, p.mul(x, t), y), p.sub(p.mul(x, t), y)},
+      {"select",
+       p.select(p.binary(Op::Gt, p.mul(x, y), c(0.1)), p.mul(p.mul(x, x), t),
+                p.mul(p.unary(Op::Sin, y), dx)),
+       p.sub(p.mul(x, y), c(0.1))},
       {"nested", p.div(p.unary(Op::Sin, p.mul(x, y)), p.unary(Op::Sqrt, pos))},
   };
   PartialDerivatives d(p);
@@ -72,8 +87,14 @@ TEST(Derivative, PartialsOfEveryOperatorMatchCentralDifferences) {
   for (const Case& k : cases) {
     const ExprId ddx = d.partial(k.e, x), ddy = d.partial(k.e, y);
     const ExprId dddx = d.partial(k.e, dx), ddt = d.partial(k.e, t);
+    int below = 0, above = 0;
     for (int trial = 0; trial < 20; ++trial) {
       const double T = u(rng), X = u(rng), Y = u(rng), DX = u(rng);
+      if (k.piece) {
+        const double s = eval_at(p, *k.piece, T, X, Y, DX);
+        if (std::fabs(s) < kKinkGap) continue;
+        ++(s < 0 ? below : above);
+      }
       auto f = [&](double tt, double xx, double yy, double dd) {
         return eval_at(p, k.e, tt, xx, yy, dd);
       };
@@ -88,6 +109,10 @@ TEST(Derivative, PartialsOfEveryOperatorMatchCentralDifferences) {
         EXPECT_NEAR(s, fd[i], kTol * (1 + std::fabs(fd[i])))
             << k.name << " d/d" << "xyvt"[i] << " at t=" << T << " x=" << X << " y=" << Y;
       }
+    }
+    if (k.piece) {
+      EXPECT_GE(below, kMinSamplesPerPiece) << k.name << ": too few samples on the negative piece";
+      EXPECT_GE(above, kMinSamplesPerPiece) << k.name << ": too few samples on the positive piece";
     }
   }
 }
