@@ -33,7 +33,9 @@ ExprId Differentiator::derivative(ExprId root) {
     }
     stack.push_back({e, true});
     const ExprId kids[3] = {n.a, n.b, n.c};
-    for (int i = 0; i < k; ++i)
+    // A Select's condition is held fixed inside a mode: only its branches are needed.
+    const int first = n.op == Op::Select ? 1 : 0;
+    for (int i = first; i < k; ++i)
       if (!memo_.count(kids[i])) stack.push_back({kids[i], false});
   }
   return memo_.at(root);
@@ -46,6 +48,7 @@ ExprId Differentiator::rule(ExprId e) {
   switch (n.op) {
     case Op::Const: return p.zero();
     case Op::Time: case Op::Var: case Op::Der: case Op::Input: return leaf_derivative_(e);
+    case Op::Select: return p.select(n.a, memo_.at(n.b), memo_.at(n.c));
     default: break;
   }
   const ExprId a = n.a, b = n.b;
@@ -90,10 +93,23 @@ ExprId Differentiator::rule(ExprId e) {
     case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge:
     case Op::And: case Op::Or: case Op::Not:
       return zero;
-    case Op::Select: return p.select(a, db, memo_.at(n.c));
     default: break;
   }
   throw std::logic_error(std::string("derivative: unhandled operator ") + op_name(n.op));
+}
+
+Differentiator model_time_derivative(ExprPool& pool) {
+  ExprPool* p = &pool;
+  return Differentiator(pool, [p](ExprId leaf) {
+    const Node n = p->node(leaf);
+    switch (n.op) {
+      case Op::Time: return p->one();
+      case Op::Var: return p->der(n.a);
+      case Op::Input: return p->zero();
+      default: break;
+    }
+    throw std::domain_error("der() of an expression that already contains der()");
+  });
 }
 
 ExprId PartialDerivatives::partial(ExprId e, ExprId leaf) {

@@ -11,7 +11,6 @@ add_library(bondsim_graph
   instantiate.cpp
   load_model.cpp
   ports.cpp
-  time_derivative.cpp
   value.cpp
 )
 target_include_directories(bondsim_graph PUBLIC ${PROJECT_SOURCE_DIR})

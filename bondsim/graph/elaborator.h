@@ -18,11 +18,11 @@
 #include <string>
 #include <vector>
 
+#include "bondsim/dae/derivative.h"
 #include "bondsim/dae/system.h"
 #include "bondsim/graph/bond_graph.h"
 #include "bondsim/graph/domains.h"
 #include "bondsim/graph/load_model.h"
-#include "bondsim/graph/time_derivative.h"
 #include "bondsim/graph/value.h"
 #include "bondsim/lang/program.h"
 
@@ -245,7 +245,7 @@ class Elaborator {
 
   dae::System sys_;
   Algebra alg_;
-  TimeDerivative ddt_;
+  dae::Differentiator ddt_;  // der() of expressions (dae::model_time_derivative)
   std::unique_ptr<Instance> root_;
   std::vector<Instance*> instances_;   // every instance, pre-order
   std::vector<const lang::ComponentDef*> def_stack_;

@@ -71,7 +71,7 @@ void Elaborator::element_equations(RawNode& n) {
   const int d0 = dim_of(n.slot_class[0]);
   auto der = [&](const Value& v) {
     Value r = Value::matrix(v.rows, v.cols, {});
-    for (ExprId x : v.e) r.e.push_back(ddt_(x));
+    for (ExprId x : v.e) r.e.push_back(ddt_.derivative(x));
     return r;
   };
   auto vec = [&](const std::string& name) {

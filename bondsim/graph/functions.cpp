@@ -75,7 +75,7 @@ Value Elaborator::eval_call(const Expr& e, Instance& scope) {
     alg_.require_numeric(v, "the argument of der", loc(0));
     Value r = Value::matrix(v.rows, v.cols, {});
     try {
-      for (ExprId x : v.e) r.e.push_back(ddt_(x));
+      for (ExprId x : v.e) r.e.push_back(ddt_.derivative(x));
     } catch (const std::domain_error&) {
       throw ModelError(loc(0), "found der() of an expression that already contains der(), expected a "
                                "first derivative (introduce a variable for the rate)");

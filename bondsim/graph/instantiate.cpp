@@ -106,7 +106,7 @@ bool reserved(const std::string& name) { return name == "t" || name == "pi"; }
 
 Elaborator::Elaborator(const lang::Program& prog, const std::filesystem::path& model_file,
                        const LoadOptions& opts)
-    : prog_(prog), model_file_(model_file), opts_(opts), alg_(sys_.pool), ddt_(sys_.pool) {}
+    : prog_(prog), model_file_(model_file), opts_(opts), alg_(sys_.pool), ddt_(dae::model_time_derivative(sys_.pool)) {}
 
 void Elaborator::declare_symbol(Instance& inst, const std::string& name, Symbol sym) {
   if (reserved(name))

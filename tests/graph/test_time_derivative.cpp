@@ -9,7 +9,7 @@
 #include <functional>
 
 #include "bondsim/dae/expr.h"
-#include "bondsim/graph/time_derivative.h"
+#include "bondsim/dae/derivative.h"
 
 namespace {
 
@@ -37,8 +37,8 @@ void check(const Build& build, const char* what, const Build& piece = nullptr) {
   ExprPool P;
   const ExprId a = P.var(0), b = P.var(1), t = P.time();
   const ExprId f = build(P, a, b, t);
-  bondsim::graph::TimeDerivative ddt(P);
-  const ExprId df = ddt(f);
+  bondsim::dae::Differentiator ddt = bondsim::dae::model_time_derivative(P);
+  const ExprId df = ddt.derivative(f);
   const ExprId s = piece ? piece(P, a, b, t) : P.zero();
   int below = 0, above = 0;
   for (double tt : kTimes) {
@@ -94,13 +94,21 @@ TEST(TimeDerivative, EveryOperatorAgainstCentralDifferences) {
   }, "sign(a - 1.5)*a", a_minus_1_5);
 }
 
-TEST(TimeDerivative, InputsAreConstantAndDerIsRejected) {
+TEST(TimeDerivative, InputsAreConstantDerIsRejectedConditionsAreNotDifferentiated) {
   ExprPool P;
-  bondsim::graph::TimeDerivative ddt(P);
-  EXPECT_EQ(ddt(P.input(0)), P.zero());
-  EXPECT_EQ(ddt(P.constant(4)), P.zero());
-  EXPECT_EQ(ddt(P.var(3)), P.der(3));
-  EXPECT_THROW(ddt(P.mul(P.der(0), P.var(1))), std::domain_error);
+  bondsim::dae::Differentiator ddt = bondsim::dae::model_time_derivative(P);
+  EXPECT_EQ(ddt.derivative(P.input(0)), P.zero());
+  EXPECT_EQ(ddt.derivative(P.constant(4)), P.zero());
+  EXPECT_EQ(ddt.derivative(P.var(3)), P.der(3));
+  EXPECT_THROW(ddt.derivative(P.mul(P.der(0), P.var(1))), std::domain_error);
+  // An if() condition is held fixed inside a mode and never differentiated, so a der()
+  // in it is no second derivative: if(x' > 0, x^2, x)' = if(x' > 0, 2 x x', x').
+  const ExprId x = P.var(0), cond = P.binary(Op::Gt, P.der(0), P.zero());
+  const ExprId numeric_cond = P.der(0);  // if(x', ...): a number as the condition
+  EXPECT_EQ(ddt.derivative(P.select(cond, P.mul(x, x), x)),
+            P.select(cond, P.add(P.mul(P.der(0), x), P.mul(x, P.der(0))), P.der(0)));
+  EXPECT_EQ(ddt.derivative(P.select(numeric_cond, P.unary(Op::Sin, x), x)),
+            P.select(numeric_cond, P.mul(P.unary(Op::Cos, x), P.der(0)), P.der(0)));
 }
 
 }  // namespace
