@@ -20,7 +20,8 @@ add_executable(test_engine_cli
   test_cli.cpp
   test_csv_streaming.cpp
 )
-target_link_libraries(test_engine_cli PRIVATE GTest::gtest_main)
+# The plot test reads the run's CSV (bondsim_plot) and decodes the PNG (bondsim_visual_image).
+target_link_libraries(test_engine_cli PRIVATE bondsim_plot bondsim_visual_image GTest::gtest_main)
 target_include_directories(test_engine_cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_engine_cli PRIVATE
   BONDSIM_ENGINE_MODELS="${CMAKE_CURRENT_SOURCE_DIR}/models"
@@ -36,7 +37,9 @@ add_executable(test_engine_io
   test_csv_sink.cpp
   test_plot.cpp
 )
-target_link_libraries(test_engine_io PRIVATE bondsim_sinks bondsim_plot GTest::gtest_main)
+# The plot tests decode the PNG (bondsim_visual_image) to check its pixels.
+target_link_libraries(test_engine_io PRIVATE bondsim_sinks bondsim_plot bondsim_visual_image GTest::gtest_main)
+target_include_directories(test_engine_io PRIVATE ${PROJECT_SOURCE_DIR})
 bondsim_defaults(test_engine_io)
 gtest_discover_tests(test_engine_io DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")

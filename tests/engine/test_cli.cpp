@@ -2,6 +2,8 @@
 // overrides, --stats, model path resolution, and the error messages of bad input.
 #include <gtest/gtest.h>
 
+#include "bondsim/plot/csv_table.h"
+#include "tests/engine/plot_pixels.h"
 #include "tests/engine/process.h"
 
 using namespace bondsim::test;
@@ -104,9 +106,23 @@ TEST(Cli, PlotDrawsColumnsOfARunAndNamesMissingOnes) {
   ASSERT_EQ(run({kExe, "run", model("bouncing_mass.bgm"), "--out", csv.string()}, "plot_run").exit_code, 0);
   const Finished f = run({kExe, "plot", csv.string(), "x_m", "v_mps", "--out", png.string()}, "plot_png");
   ASSERT_EQ(f.exit_code, 0) << f.err;
-  const std::string bytes = slurp(png);
-  ASSERT_GT(bytes.size(), 1000u);
-  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  // x_m and v_mps have different units: two panels, 1200 x 450 pixels each by default.
+  const Image im = read_png_file(png);
+  ASSERT_EQ(im.width, 1200);
+  ASSERT_EQ(im.height, 900);
+  const bondsim::plot::CsvTable t = bondsim::plot::read_csv(csv);
+  for (int p = 0; p < 2; ++p) {
+    const PlotFrame frame = find_frame(im, 450 * p, 450 * (p + 1));
+    ASSERT_TRUE(frame.found()) << "panel " << p;
+    const auto& y = t.columns[static_cast<std::size_t>(1 + p)];
+    const CurveCheck c = check_curve(im, frame, window_of(t.columns[0], y), t.columns[0], y, kFirstCurve);
+    // Measured: 1820 and 2024 curve pixels, every sample within 1.00 and 1.11 pixels of
+    // one, every curve pixel within 0.95 and 0.88 pixels of the polyline through the
+    // 1501 rows.  Bounds: about half the pixels, 3 pixels (~3x), as in test_plot.cpp.
+    EXPECT_GT(c.pixels, 1000u) << "panel " << p;
+    EXPECT_LE(c.farthest_sample, 3.0) << "panel " << p;
+    EXPECT_LE(c.farthest_pixel, 3.0) << "panel " << p;
+  }
   const Finished bad = run({kExe, "plot", csv.string(), "y_m", "--out", png.string()}, "plot_bad");
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_NE(bad.err.find("no column 'y_m', expected one of: t_s, x_m, v_mps, F_ground_N"), std::string::npos)

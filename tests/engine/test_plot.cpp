@@ -1,5 +1,5 @@
 // Plots (bondsim/plot/): CSV reading with located errors, unit-aware labels, panel
-// grouping, and a PNG from PLplot with the requested size.
+// grouping, and a PNG from PLplot with the requested size whose pixels show the data.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +9,7 @@
 #include "bondsim/plot/csv_table.h"
 #include "bondsim/plot/plot_spec.h"
 #include "bondsim/plot/png_plot.h"
+#include "tests/engine/plot_pixels.h"
 #include "tests/engine/process.h"
 
 using namespace bondsim::plot;
@@ -78,7 +79,7 @@ TEST(Plot, ColumnsSharingAUnitShareAPanel) {
   }
 }
 
-TEST(Plot, WritesAPngOfTheRequestedSize) {
+TEST(Plot, WritesAPngOfTheRequestedSizeThatShowsTheData) {
   std::string csv = "t_s,x_m,v_mps\n";
   for (int i = 0; i <= 100; ++i)
     csv += std::to_string(i * 0.01) + "," + std::to_string(std::sin(i * 0.1)) + "," +
@@ -92,4 +93,31 @@ TEST(Plot, WritesAPngOfTheRequestedSize) {
   EXPECT_EQ(bytes.substr(12, 4), "IHDR");
   EXPECT_EQ(be32(bytes, 16), 640u);
   EXPECT_EQ(be32(bytes, 20), 600u);  // two panels (m and m/s) of 300 pixels
+
+  const Image im = read_png_file(png);
+  ASSERT_EQ(im.width, 640);
+  ASSERT_EQ(im.height, 600);
+  // Measured: 93% of the pixels are white background, the rest frame, grid, text and
+  // curves; a plot without its curves is 94% white, so the curves are checked below.
+  const double white = white_fraction(im);
+  EXPECT_GT(white, 0.8);
+  EXPECT_LT(white, 0.99);
+  for (int p = 0; p < 2; ++p) {
+    const PlotFrame f = find_frame(im, 300 * p, 300 * (p + 1));
+    ASSERT_TRUE(f.found()) << "panel " << p;
+    // The frame sits inside its panel with room for the labels (measured: columns
+    // 77..591, rows 48..251 and 348..551).
+    EXPECT_GT(f.left, 20) << "panel " << p;
+    EXPECT_LT(f.right, 630) << "panel " << p;
+    EXPECT_GT(f.bottom - f.top, 150) << "panel " << p;
+    const auto& y = t.columns[static_cast<std::size_t>(1 + p)];
+    const CurveCheck c = check_curve(im, f, window_of(t.columns[0], y), t.columns[0], y, kFirstCurve);
+    // Measured: 1094 and 1054 curve pixels; every sample within 0.70 and 1.05 pixels of
+    // one, every curve pixel within 0.98 pixels of the polyline (a 2-pixel antialiased
+    // line, a frame found to a pixel).  Bounds: half the pixels, 3 pixels (~3x).  With
+    // no curves drawn the sample distance is infinite; with y upside down it is 118 px.
+    EXPECT_GT(c.pixels, 500u) << "panel " << p;
+    EXPECT_LE(c.farthest_sample, 3.0) << "panel " << p;
+    EXPECT_LE(c.farthest_pixel, 3.0) << "panel " << p;
+  }
 }
