@@ -54,6 +54,9 @@ class MultibodyRecorder : public solve::Observer {
   std::vector<std::vector<double>> rows;
   std::vector<std::pair<double, std::string>> events;
   double orthonormality_drift = 0.0;  // max |R^T R - I| entry over bodies and outputs
+  // Rotation matrices whose drift was measured and finite (a NaN would not raise the
+  // maximum): every body at every output when the drift covers the whole run.
+  std::size_t rotations_measured = 0;
   std::size_t bodies_with_rotation() const { return rotations_.size(); }
 
   void begin(const solve::RunHeader& h) override { columns = h.columns; }
@@ -65,6 +68,7 @@ class MultibodyRecorder : public solve::Observer {
       for (int k = 0; k < 9; ++k) R(k / 3, k % 3) = s.y[static_cast<std::size_t>(slots[static_cast<std::size_t>(k)])];
       const double e = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
       orthonormality_drift = std::max(orthonormality_drift, e);
+      if (std::isfinite(e)) ++rotations_measured;
     }
   }
   void event(double time, const std::string& what) override { events.emplace_back(time, what); }
@@ -91,6 +95,7 @@ struct MultibodyRun {
   std::vector<std::vector<double>> rows;
   std::vector<std::pair<double, std::string>> events;
   double orthonormality_drift = 0.0;
+  std::size_t rotations_measured = 0;  // see MultibodyRecorder
   std::size_t rotating_bodies = 0;
 
   std::size_t column(const std::string& name) const {
@@ -129,6 +134,7 @@ inline MultibodyRun run_multibody_model(const std::string& model, const graph::L
   r.rows = std::move(rec.rows);
   r.events = std::move(rec.events);
   r.orthonormality_drift = rec.orthonormality_drift;
+  r.rotations_measured = rec.rotations_measured;
   r.rotating_bodies = rec.bodies_with_rotation();
   return r;
 }

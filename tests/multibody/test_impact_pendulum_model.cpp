@@ -168,8 +168,11 @@ TEST(ImpactPendulumModel, OrientationStaysOrthonormal) {
   const auto& run = pendulum_run();
   EXPECT_EQ(run.rotating_bodies, 1u);
   std::printf("pendulum: orientation drift max |R^T R - I| = %.3e over 1 s\n", run.orthonormality_drift);
-  EXPECT_GT(run.orthonormality_drift, 0.0);
-  EXPECT_LE(run.orthonormality_drift, 1e-6);  // the angle bound above needs ~1e-6
+  // The drift covers the rod at every output row, each one finite.
+  EXPECT_EQ(run.rotations_measured, run.t.size());
+  // Measured 1.46e-9 over the impacts, ~3x below the bound; the angle bound above
+  // (1e-6 rad) needs only ~1e-6.
+  EXPECT_LE(run.orthonormality_drift, 5e-9);
 }
 
 TEST(ImpactPendulumModel, RimContactComesFirstAtItsAnalyticTime) {

@@ -67,8 +67,9 @@ TEST(Irb1600Model, TipFollowsTheDhSolutionWithinAMicrometre) {
   // The bound (the paper's Fig. 12a): positions are integrated from the
   // velocities, so this measures the integration, not the kinematics.
   EXPECT_LE(worst, 1e-6);
-  // The joint angles integrate the prescribed rates alone: far more accurate.
-  EXPECT_LE(worst_q, 1e-9);
+  // The joint angles integrate the prescribed rates alone: far more accurate, measured
+  // 6.6e-12 rad.  Bound: ~5x that.
+  EXPECT_LE(worst_q, 3e-11);
 }
 
 TEST(Irb1600Model, StartsAndEndsAtThePapersTipPositions) {
@@ -87,8 +88,9 @@ TEST(Irb1600Model, StartsAndEndsAtThePapersTipPositions) {
   EXPECT_NEAR(run.at(last, "tip_z_mm"), 1298.061, 1.5e-3);
   const double deg = std::numbers::pi / 180.0;
   const double end_deg[6] = {-180, -60, -40, -180, -115, -180};
+  // The angles: to the bound of TipFollowsTheDhSolutionWithinAMicrometre (measured 6.6e-12 rad).
   for (int i = 1; i <= 6; ++i)
-    EXPECT_NEAR(run.at(last, "q" + std::to_string(i) + "_rad"), end_deg[i - 1] * deg, 1e-9) << "joint " << i;
+    EXPECT_NEAR(run.at(last, "q" + std::to_string(i) + "_rad"), end_deg[i - 1] * deg, 3e-11) << "joint " << i;
 }
 
 TEST(Irb1600Model, DriveTorquesMatchAnIndependentNewtonEuler) {
@@ -117,8 +119,9 @@ TEST(Irb1600Model, DriveTorquesMatchAnIndependentNewtonEuler) {
   // drift, up to ~3e-7 here, and turn it), not with the axial part, which can be nearly
   // zero: joint 6 turns an almost axisymmetric 0.12 kg flange (peak torque ~1e-4 N m
   // against a ~0.07 N m bending moment).  The difference relative to each torque's own
-  // peak is printed too, and the largest difference must also be within 1e-6 of the
-  // largest drive torque of the robot.
+  // peak is printed too.  Measured: the largest ratio to the moment is 2.2e-7 (joint 6;
+  // the others 6e-10 .. 7e-8), so 1e-6 is ~5x; the largest difference, 6.1e-7 N m, is
+  // 2.2e-9 of the largest drive torque of the robot (272 N m), bounded at 1e-8 (~5x).
   double worst_all = 0.0;
   for (int i = 0; i < 6; ++i) {
     std::printf("tau%d: max |model - RNE| %.3e N m; peak |tau| %.4g N m (ratio %.2e); peak |moment| %.4g N m "
@@ -127,7 +130,7 @@ TEST(Irb1600Model, DriveTorquesMatchAnIndependentNewtonEuler) {
     EXPECT_LE(err[i], 1e-6 * peak_moment[i]) << "joint " << i + 1;
     worst_all = std::max(worst_all, err[i]);
   }
-  EXPECT_LE(worst_all, 1e-6 * peak_all);
+  EXPECT_LE(worst_all, 1e-8 * peak_all);
 }
 
 TEST(Irb1600Model, OrientationsStayOrthonormal) {
@@ -135,9 +138,10 @@ TEST(Irb1600Model, OrientationsStayOrthonormal) {
   ASSERT_EQ(run.outcome.end, bondsim::solve::RunEnd::Completed) << run.outcome.message;
   EXPECT_EQ(run.rotating_bodies, 6u);
   std::printf("IRB 1600: orientation drift max |R^T R - I| = %.3e over 25 s (6 links)\n", run.orthonormality_drift);
+  // The drift covers every link at every output row, each one finite.
+  EXPECT_EQ(run.rotations_measured, 6u * run.t.size());
   // R' = R skew(w) keeps R^T R = I exactly; the integration keeps it to its own
-  // accuracy.  The tip bound above (1e-6 m over ~1 m arms) needs the orientations good
-  // to ~1e-6; anything above that would already fail it.
+  // accuracy: measured 1.97e-7.  The tip bound above (1e-6 m over ~1 m arms) needs the
+  // orientations good to ~1e-6, which is also ~5x the measured drift.
   EXPECT_LE(run.orthonormality_drift, 1e-6);
-  EXPECT_GT(run.orthonormality_drift, 0.0);  // measured, not assumed
 }
