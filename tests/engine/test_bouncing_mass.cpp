@@ -41,13 +41,15 @@ TEST(BouncingMass, ContactTimesMatchTheAnalyticOnes) {
     const double E = m * g * x + 0.5 * m * v * v + (x < 0 ? 0.5 * k * x * x : 0.0);
     worst = std::max(worst, std::fabs(E - m * g * h));
   }
-  EXPECT_LT(worst, 1e-6);  // 9.81 J at rtol 1e-10, over two contacts
-  // Free fall between the contacts is exact.
+  // 9.81 J at rtol 1e-10, over two contacts: measured 8.0e-8 J.  Bound: ~4x.
+  EXPECT_LT(worst, 3e-7);
+  // Free fall between the contacts is exact up to the integration error carried
+  // through the contact: measured 8.2e-9 m.  Bound: ~4x.
   for (std::size_t i = 0; i < r.rec.t.size(); ++i) {
     const double t = r.rec.t[i];
     if (t > t2 + 1e-3 && t < t3 - 1e-3) {
       const double s = t - t2;
-      EXPECT_NEAR(r.rec.at(i, "x_m"), v0 * s - 0.5 * g * s * s, 1e-7) << "t=" << t;
+      EXPECT_NEAR(r.rec.at(i, "x_m"), v0 * s - 0.5 * g * s * s, 3e-8) << "t=" << t;
     }
   }
 }

@@ -23,5 +23,7 @@ TEST(FlowDrivenInertia, MomentumIsDictatedAndTheEffortFollows) {
   EXPECT_NE(r.warnings[0].find("changed to 0.7"), std::string::npos) << r.warnings[0];
   EXPECT_NE(r.warnings[0].find("flow_driven_inertia.bgm:"), std::string::npos) << r.warnings[0];
   EXPECT_EQ(r.analysis.max_differentiations, 1u);
-  EXPECT_LT(r.stats.constraint_drift, 1e-7);
+  // The differentiated constraint's lower form drifts by the global error: measured
+  // 1.5e-9.  Bound: ~3x.
+  EXPECT_LT(r.stats.constraint_drift, 5e-9);
 }

@@ -47,8 +47,9 @@ TEST(MassSpringDamper, ForcedOscillationMatchesTransientPlusSteadyState) {
     return A * W * std::cos(W * t) - B * W * std::sin(W * t) +
            std::exp(-a * t) * ((-a * C1 + wd * C2) * std::cos(wd * t) + (-a * C2 - wd * C1) * std::sin(wd * t));
   };
-  EXPECT_LT(max_error(r.rec, "x_m", x), 1e-8);
-  EXPECT_LT(max_error(r.rec, "v_mps", v), 5e-8);
-  // The source's power is its effort times the common velocity.
-  EXPECT_LT(max_error(r.rec, "P_in_W", [&](double t) { return F0 * std::sin(W * t) * v(t); }), 5e-7);
+  // rtol 1e-10: measured 5.1e-10 m, 2.6e-9 m/s and, for the source's power (its effort
+  // times the common velocity), 2.1e-8 W.  Bounds: ~4x those.
+  EXPECT_LT(max_error(r.rec, "x_m", x), 2e-9);
+  EXPECT_LT(max_error(r.rec, "v_mps", v), 1e-8);
+  EXPECT_LT(max_error(r.rec, "P_in_W", [&](double t) { return F0 * std::sin(W * t) * v(t); }), 1e-7);
 }

@@ -68,12 +68,13 @@ TEST(Events, BouncingMassOnACompliantGround) {
   EXPECT_NE(rec.events[1].second.find("became false"), std::string::npos);
   EXPECT_NE(rec.events[0].second.find("test.bgm:12:5"), std::string::npos) << rec.events[0].second;
   EXPECT_EQ(sim.stats().events, static_cast<long>(rec.events.size()));
-  // Between the contacts the flight is exact free fall from the rebound.
+  // Between the contacts the flight is exact free fall from the rebound, up to the
+  // integration error carried through the contact: measured 8.0e-9 m.  Bound: ~4x.
   for (std::size_t i = 0; i < rec.t.size(); ++i) {
     const double t = rec.t[i];
     if (t > t2 + 0.01 && t < t3 - 0.01) {
       const double s = t - t2;
-      EXPECT_NEAR(rec.at(i, "x_m"), v0 * s - 0.5 * g * s * s, 1e-7) << "t=" << t;
+      EXPECT_NEAR(rec.at(i, "x_m"), v0 * s - 0.5 * g * s * s, 3e-8) << "t=" << t;
     }
   }
 }

@@ -109,14 +109,16 @@ TEST(IndexReduction, VelocityLevelConstraintOfALever) {
     worst_x = std::max(worst_x, std::fabs(run.rec.at(i, "x2_m") - (t - std::sin(t)) / M));
     worst_l = std::max(worst_l, std::fabs(run.rec.at(i, "lam_N") - m2 * std::sin(t) / M / ratio));
   }
-  // Global error of a smooth 5 s run at rtol 1e-10: ~1e-9; 1e-7 leaves room for the
-  // error-test/interpolation differences but catches any wrong index reduction (which
-  // would be O(1)).
-  EXPECT_LT(worst_v, 1e-7);
-  EXPECT_LT(worst_x, 1e-7);
-  EXPECT_LT(worst_l, 1e-7);
+  // Global error of a smooth 5 s run at rtol 1e-10: measured 9.7e-10 (v2), 1.9e-9 (x2),
+  // 2.0e-9 (lam).  Bounds: ~5x that; a wrong index reduction would be O(1).
+  EXPECT_LT(worst_v, 5e-9);
+  EXPECT_LT(worst_x, 1e-8);
+  EXPECT_LT(worst_l, 1e-8);
   EXPECT_EQ(run.stats.constraints, 1u);
-  EXPECT_LT(run.stats.constraint_drift, 1e-8);
+  // The dropped constraint v1 = r v2 is linear in the integrated velocities, which the
+  // differentiated form keeps to rounding: measured 3.2e-27.  Bound: a hundred times
+  // the rounding of O(1) velocities.
+  EXPECT_LT(run.stats.constraint_drift, 1e-14);
 }
 
 TEST(IndexReduction, CartesianPendulumAgainstTheAngleEquation) {

@@ -73,9 +73,10 @@ TEST(Integration, DampedOscillatorMatchesTheExactSolution) {
     // of an index-1 system: to the Newton tolerance, far below 1e-9 of k |x|).
     EXPECT_NEAR(rec.at(i, "F_N"), -k * rec.at(i, "x_m") - c * rec.at(i, "v_mps"), 1e-9 * k);
   }
-  // BDF's global error over ~8 periods: a few hundred times rtol at most (IDA controls
-  // the local error; it accumulates roughly linearly with the number of periods).
-  EXPECT_LT(worst, 1e-6);
+  // BDF's global error over ~8 periods at rtol 1e-9: measured 3.2e-9 (IDA controls the
+  // local error; it accumulates roughly linearly with the number of periods).  Bound:
+  // ~3x that.
+  EXPECT_LT(worst, 1e-8);
 }
 
 TEST(Integration, DenseAndSparseLinearSolversAgree) {
@@ -214,6 +215,7 @@ TEST(Integration, ObserversThatNeedTheStateGetAllOfIt) {
   sim.add_observer(reader);
   ASSERT_EQ(sim.run().end, solve::RunEnd::Completed);
   EXPECT_EQ(reader.samples, 668);
-  // The interpolant's derivative matches v to its own accuracy (orders above rtol).
-  EXPECT_LT(reader.worst, 1e-6);
+  // The interpolant's derivative matches v to its own accuracy, orders above rtol 1e-9:
+  // measured 4.8e-8.  Bound: ~4x that.
+  EXPECT_LT(reader.worst, 2e-7);
 }
