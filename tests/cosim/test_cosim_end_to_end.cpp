@@ -21,12 +21,15 @@ namespace {
 
 // The probe against an exact function of the row's joint angles: both sides compute the
 // same chain of 4x4 transforms in double, ~10 products of numbers up to ~2000 mm, so
-// they agree to ~1e-12 mm; 1e-9 mm leaves room and is a million times below one
-// exchange's travel (the tip moves up to ~3 mm per ms).
-constexpr double kSameRowMm = 1e-9;
-// The dynamics integrates the bodies' motion; its tip stays within 1e-6 m of the
-// kinematic one (models/abb_irb1600.bgm: measured 1.8e-4 mm; pendulum 6.5e-7 mm).
-constexpr double kIntegratedMm = 1e-3;
+// they agree to rounding: measured 4.5e-13 mm (IRB 1600) and 0 (pendulum).  Bound: ~4x
+// that, and a billion times below one exchange's travel (the tip moves up to ~3 mm per
+// ms).
+constexpr double kSameRowMm = 2e-12;
+// The dynamics integrates the bodies' motion; its tip differs from the kinematic one
+// by the integration error: measured 1.78e-4 mm for models/abb_irb1600.bgm and 7.3e-7
+// mm for models/impact_pendulum.bgm.  Bounds: ~3x those.
+constexpr double kIrb1600IntegratedMm = 5e-4;
+constexpr double kPendulumIntegratedMm = 2e-6;
 
 // Pixels that differ from the top-left one (the background): a frame that shows the
 // bodies has many.
@@ -82,7 +85,7 @@ TEST(CosimEndToEnd, Irb1600ProbeIsTheTipOfTheSameRowAnd625FramesExist) {
     }
   }
   EXPECT_LT(worst_same, kSameRowMm);
-  EXPECT_LT(worst_integrated, kIntegratedMm);
+  EXPECT_LT(worst_integrated, kIrb1600IntegratedMm);
   expect_frames(d / "frames", 625);
 }
 
@@ -112,7 +115,7 @@ TEST(CosimEndToEnd, PendulumV1AndV2ProbeIsTheRodTipOfTheSameRow) {
       swing = std::max(swing, t.columns[px][r]);
     }
     EXPECT_LT(worst_same, kSameRowMm) << script;
-    EXPECT_LT(worst_integrated, kIntegratedMm) << script;
+    EXPECT_LT(worst_integrated, kPendulumIntegratedMm) << script;
     // The rod falls towards +x to the ground (x = 173.648 mm): the script's angles are
     // negative, as the model sends them.
     EXPECT_GT(swing, 170.0) << script;
