@@ -53,6 +53,7 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
 
 enable_testing()
 
+add_subdirectory(diagnostics)
 add_subdirectory(ipc)
 add_subdirectory(visual)
 add_subdirectory(bondsim)

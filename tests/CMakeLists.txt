@@ -1,6 +1,7 @@
 # One directory per part of the project; one test file per algorithm or stage.
 # Tests that need ../shared (the real CAD meshes) skip cleanly when it is absent.
 set(BONDSIM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared folder beside the clone")
+add_subdirectory(diagnostics)
 add_subdirectory(multibody)
 add_subdirectory(ipc)
 add_subdirectory(render)

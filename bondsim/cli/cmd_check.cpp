@@ -13,7 +13,7 @@ namespace bondsim::cli {
 
 namespace {
 
-std::string loc(const dae::SourceLoc& w) {
+std::string loc(const SourceLoc& w) {
   if (w.file.empty()) return "";
   return " (" + w.file + ":" + std::to_string(w.line) + ":" + std::to_string(w.column) + ")";
 }

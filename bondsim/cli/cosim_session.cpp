@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <iostream>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "ipc/session/endpoint.h"
 
 namespace bondsim::cli {
@@ -28,7 +28,7 @@ CosimSession::CosimSession(const CosimArgs& args, const std::string& model_file,
   if (!args.wanted()) return;
   const dae::IndexOneDae& m = model.dae();
   if (!m.ipc)
-    throw dae::ModelError(dae::SourceLoc{model_file, 0, 0},
+    throw SourceError(SourceLoc{model_file, 0, 0},
                           "found no ipc block in model " + m.name + ", expected one for " +
                               (args.visual_given ? "--visual" : "--with-visual") +
                               " (the signals to send and receive; docs/modelling-language.md)");

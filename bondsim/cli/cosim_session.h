@@ -22,7 +22,7 @@ namespace bondsim::cli {
 
 class CosimSession {
  public:
-  // Throws dae::ModelError (no ipc block, bad signal names), ipc::Error (connect failed,
+  // Throws SourceError (no ipc block, bad signal names), ipc::Error (connect failed,
   // handshake rejected, ...), std::runtime_error (the visualizer cannot be started).
   CosimSession(const CosimArgs& args, const std::string& model_file, const dae::CompiledDae& model,
                const solve::SolverOptions& options);

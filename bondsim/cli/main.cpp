@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "bondsim/cli/commands.h"
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/graph/builtins.h"
 #include "bondsim/multibody/builtins.h"
 
@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
-  } catch (const bondsim::dae::ModelError& e) {
+  } catch (const bondsim::SourceError& e) {
     std::cerr << e.what() << "\n";
     return 1;
   } catch (const std::exception& e) {

@@ -14,4 +14,5 @@ add_library(bondsim_dae
   compiled.cpp
 )
 target_include_directories(bondsim_dae PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bondsim_dae PUBLIC bondsim_diagnostics)
 bondsim_defaults(bondsim_dae)

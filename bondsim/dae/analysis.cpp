@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "bondsim/dae/alias.h"
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/dae/explicit.h"
 #include "bondsim/dae/matching.h"
 #include "bondsim/dae/pantelides.h"
@@ -393,7 +393,7 @@ IndexOneDae analyse(const System& sys) {
     std::vector<ExprId> ls;
     leaves.collect(r, [](Op op) { return op == Op::Der; }, ls);
     if (std::find(ls.begin(), ls.end(), no_derivative) != ls.end())
-      throw ModelError(where, what + " uses der() of an unknown that is not a state, expected "
+      throw SourceError(where, what + " uses der() of an unknown that is not a state, expected "
                                      "der() only of unknowns the equations differentiate");
     return r;
   };

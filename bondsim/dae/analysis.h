@@ -2,7 +2,7 @@
 // From the front end's System to the index-1 DAE that IDA integrates:
 //   1. alias elimination (alias.h),
 //   2. structural check by bipartite matching (structure.h): a singular model is a
-//      ModelError that names its equations; then explicit algebraic unknowns are
+//      SourceError that names its equations; then explicit algebraic unknowns are
 //      substituted by their defining equations (explicit.h),
 //   3. index reduction by Pantelides' algorithm (pantelides.h) with symbolic total
 //      derivatives (derivative.h),
@@ -78,7 +78,7 @@ struct IndexOneDae {
   std::string text(ExprId e) const;
 };
 
-// Throws ModelError for structurally singular models (and for outputs that need a
+// Throws SourceError for structurally singular models (and for outputs that need a
 // derivative the system does not have).
 IndexOneDae analyse(const System& sys);
 

@@ -1,22 +1,12 @@
 #include "bondsim/dae/structure.h"
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 
 namespace bondsim::dae {
 
 namespace {
 
 constexpr std::size_t kMaxListed = 24;
-
-std::string location(const SourceLoc& w) {
-  if (w.file.empty()) return "";
-  std::string s = w.file + ":";
-  if (w.line > 0) {
-    s += std::to_string(w.line) + ":";
-    if (w.column > 0) s += std::to_string(w.column) + ":";
-  }
-  return s + " ";
-}
 
 std::string count(std::size_t n, const char* word) {
   return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
@@ -40,11 +30,11 @@ void list_equations(const std::vector<std::uint32_t>& rows, const Bipartite& g,
       return;
     }
     const EquationInfo& e = eqs[rows[i]];
-    std::string n = location(e.where) + "equation of " + e.origin + ": " + e.text;
+    std::string n = location_prefix(e.where) + "equation of " + e.origin + ": " + e.text;
     if (g.row_cols[rows[i]].empty()) n += "  (no unknown left in it: redundant or contradictory)";
     notes.push_back(std::move(n));
     for (const EquationInfo& a : e.through)
-      notes.push_back("  " + location(a.where) + "equation of " + a.origin + ": " + a.text +
+      notes.push_back("  " + location_prefix(a.where) + "equation of " + a.origin + ": " + a.text +
                       " (an alias substituted into the one above)");
   }
 }
@@ -99,7 +89,7 @@ Matching check_structure(const Bipartite& g, const std::vector<EquationInfo>& eq
     list_equations(p.under_rows, g, eqs, notes);
   }
   message += ", expected one equation for each unknown in every part of the model";
-  throw ModelError(where, message, notes);
+  throw SourceError(where, message, notes);
 }
 
 }  // namespace bondsim::dae

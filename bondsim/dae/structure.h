@@ -26,7 +26,7 @@ struct UnknownInfo {
   SourceLoc where;
 };
 
-// Throws ModelError if g has no perfect matching.  Returns the matching otherwise.
+// Throws SourceError if g has no perfect matching.  Returns the matching otherwise.
 Matching check_structure(const Bipartite& g, const std::vector<EquationInfo>& eqs,
                          const std::vector<UnknownInfo>& unknowns);
 

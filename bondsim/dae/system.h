@@ -15,15 +15,9 @@
 #include <vector>
 
 #include "bondsim/dae/expr.h"
+#include "diagnostics/source_error.h"
 
 namespace bondsim::dae {
-
-// Where a thing came from in the model text, for diagnostics.
-struct SourceLoc {
-  std::string file;
-  int line = 0;    // 1-based; 0 = unknown
-  int column = 0;  // 1-based
-};
 
 struct Variable {
   std::string name;           // hierarchical path, e.g. "robot.link2.omega[1]"

@@ -26,7 +26,7 @@ struct Cluster {
   std::string path;       // "" for the model, "robot.link2" ...
   std::string component;  // the component's (or model's) name
   int parent = -1;
-  dae::SourceLoc where;
+  SourceLoc where;
 };
 
 struct Node {
@@ -35,7 +35,7 @@ struct Node {
   std::string name;                // the last part of path (label)
   int cluster = 0;
   std::vector<std::string> ports;  // port names; junctions get one per bond ("" names)
-  dae::SourceLoc where;
+  SourceLoc where;
 };
 
 struct BondEnd {
@@ -49,7 +49,7 @@ struct Bond {
   int dim = 1;
   std::string name;        // the name of its variables, e.g. "link2.m" for link2.m.e, link2.m.f
   std::vector<std::uint32_t> e, f;  // indices into System::vars (dim each)
-  dae::SourceLoc where;    // the bond statement (the outermost part, if merged)
+  SourceLoc where;    // the bond statement (the outermost part, if merged)
 };
 
 struct BondGraph {

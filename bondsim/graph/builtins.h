@@ -7,7 +7,7 @@
 //   bondsim::graph::builtin_registry().add({"mesh_volume", 1, 1, "mesh_volume(part)",
 //       [](const std::vector<BuiltinArg>& args, const BuiltinContext& ctx) { ... }});
 //
-// A builtin reports bad input by throwing dae::ModelError at ctx.where (or any
+// A builtin reports bad input by throwing SourceError at ctx.where (or any
 // std::exception, which is reported at the call's location).
 
 #include <filesystem>
@@ -33,7 +33,7 @@ struct BuiltinArg {
 };
 
 struct BuiltinContext {
-  dae::SourceLoc where;                            // the call in the model text
+  SourceLoc where;                            // the call in the model text
   std::filesystem::path model_file;                // the model being loaded
   std::vector<std::filesystem::path> library_path; // LoadOptions::library_path
 };

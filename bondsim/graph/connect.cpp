@@ -5,12 +5,11 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/graph/elaborator.h"
 
 namespace bondsim::graph::detail {
 
-using dae::ModelError;
 using lang::StmtKind;
 
 int Elaborator::new_class() {
@@ -33,11 +32,11 @@ void Elaborator::set_dim(int c, int dim, const SourceLoc& loc, const std::string
   const auto r = static_cast<std::size_t>(find(c));
   if (dims_[r] == 0) {
     dims_[r] = dim;
-    dim_why_[r] = why + " with dimension " + std::to_string(dim) + " at " + loc_text(loc);
+    dim_why_[r] = why + " with dimension " + std::to_string(dim) + " at " + format_location(loc);
     return;
   }
   if (dims_[r] != dim)
-    throw ModelError(loc, "found dimension " + std::to_string(dim) + " (" + why +
+    throw SourceError(loc, "found dimension " + std::to_string(dim) + " (" + why +
                               "), expected dimension " + std::to_string(dims_[r]) + " of the bonds it joins",
                      {dim_why_[r]});
 }
@@ -47,7 +46,7 @@ void Elaborator::unify(int a, int b, const SourceLoc& loc, const std::string& wh
   if (ra == rb) return;
   const auto ia = static_cast<std::size_t>(ra), ib = static_cast<std::size_t>(rb);
   if (dims_[ia] && dims_[ib] && dims_[ia] != dims_[ib])
-    throw ModelError(loc, "found a bond joining dimension " + std::to_string(dims_[ia]) + " and " +
+    throw SourceError(loc, "found a bond joining dimension " + std::to_string(dims_[ia]) + " and " +
                               std::to_string(dims_[ib]) + " (" + where +
                               "), expected equal dimensions at both ends",
                      {dim_why_[ia], dim_why_[ib]});
@@ -75,9 +74,9 @@ void Elaborator::set_domain(int c, const Domain* d, const SourceLoc& loc, const 
   const auto r = static_cast<std::size_t>(domain_root(c));
   if (!domain_[r]) {
     domain_[r] = d;
-    domain_why_[r] = why + " at " + loc_text(loc);
+    domain_why_[r] = why + " at " + format_location(loc);
   } else if (domain_[r] != d) {
-    throw ModelError(loc, std::string("found domain ") + d->name + " (" + why + "), expected domain " +
+    throw SourceError(loc, std::string("found domain ") + d->name + " (" + why + "), expected domain " +
                               domain_[r]->name + " of the bonds it joins",
                      {domain_why_[r]});
   }
@@ -87,7 +86,7 @@ void Elaborator::unify_domains(int a, int b, const SourceLoc& loc, const std::st
   const auto ra = static_cast<std::size_t>(domain_root(a)), rb = static_cast<std::size_t>(domain_root(b));
   if (ra == rb) return;
   if (domain_[ra] && domain_[rb] && domain_[ra] != domain_[rb])
-    throw ModelError(loc, std::string("found a bond joining domains ") + domain_[ra]->name + " and " +
+    throw SourceError(loc, std::string("found a bond joining domains ") + domain_[ra]->name + " and " +
                               domain_[rb]->name + " (" + where + "), expected one domain (a TF or GY joins two)",
                      {domain_why_[ra], domain_why_[rb]});
   if (!domain_[rb]) {
@@ -120,12 +119,12 @@ Attach Elaborator::resolve_end(Instance& inst, const lang::BondEnd& end, bool is
   const std::string scope = inst.path.empty() ? "model " + inst.type : inst.path;
   auto it = inst.symbols.find(end.path[0]);
   if (it == inst.symbols.end())
-    throw ModelError(end.loc, "found unknown name '" + end.path[0] + "' in a bond, expected an element, "
+    throw SourceError(end.loc, "found unknown name '" + end.path[0] + "' in a bond, expected an element, "
                               "junction or port of " + scope);
   const Symbol& sym = it->second;
   auto too_long = [&](std::size_t allowed) {
     if (end.path.size() > allowed)
-      throw ModelError(end.loc, "found bond end '" + a.text + "', expected " +
+      throw SourceError(end.loc, "found bond end '" + a.text + "', expected " +
                                     (allowed == 1 ? "'" + end.path[0] + "' alone"
                                                   : "'" + end.path[0] + ".PORT'"));
   };
@@ -142,7 +141,7 @@ Attach Elaborator::resolve_end(Instance& inst, const lang::BondEnd& end, bool is
           if (end.path[1] == "p1") a.slot = 0;
           else if (end.path[1] == "p2") a.slot = 1;
           else
-            throw ModelError(end.loc, "found port '" + end.path[1] + "' of " + kind_name(n.kind) +
+            throw SourceError(end.loc, "found port '" + end.path[1] + "' of " + kind_name(n.kind) +
                                           " element " + n.path + ", expected p1 or p2");
         } else {
           a.slot = is_tail ? 1 : 0;  // power enters at p1 and leaves at p2
@@ -164,7 +163,7 @@ Attach Elaborator::resolve_end(Instance& inst, const lang::BondEnd& end, bool is
       std::string port;
       if (end.path.size() == 1) {
         if (c.ports.size() != 1)
-          throw ModelError(end.loc, "found instance '" + a.text + "' of component " + c.type + " with " +
+          throw SourceError(end.loc, "found instance '" + a.text + "' of component " + c.type + " with " +
                                         std::to_string(c.ports.size()) + " ports, expected " +
                                         (c.ports.empty() ? std::string("a component with ports")
                                                          : "'" + a.text + ".PORT'"));
@@ -177,7 +176,7 @@ Attach Elaborator::resolve_end(Instance& inst, const lang::BondEnd& end, bool is
       if (pit == c.symbols.end() || pit->second.kind != Symbol::Kind::Port) {
         std::string list;
         for (const auto& p : c.ports) list += (list.empty() ? "" : ", ") + p;
-        throw ModelError(end.loc, "found unknown port '" + port + "' of " + c.path + " (component " + c.type +
+        throw SourceError(end.loc, "found unknown port '" + port + "' of " + c.path + " (component " + c.type +
                                       "), expected " + (list.empty() ? std::string("no ports") : "one of: " + list));
       }
       a.node = pit->second.node;
@@ -186,7 +185,7 @@ Attach Elaborator::resolve_end(Instance& inst, const lang::BondEnd& end, bool is
       return a;
     }
     default:
-      throw ModelError(end.loc, "found '" + end.path[0] + "', which is not an element, junction or port, in a bond" +
+      throw SourceError(end.loc, "found '" + end.path[0] + "', which is not an element, junction or port, in a bond" +
                                     std::string(", expected an element, junction or port of ") + scope);
   }
 }
@@ -197,9 +196,9 @@ void Elaborator::attach(int edge, const Attach& a0, bool is_tail) {
   RawNode& n = nodes_[static_cast<std::size_t>(a.node)];
   auto already = [&](int other) {
     const Edge& o = edges_[static_cast<std::size_t>(other)];
-    throw ModelError(a.loc, "found a second bond at '" + a.text + "', expected one bond per port" +
+    throw SourceError(a.loc, "found a second bond at '" + a.text + "', expected one bond per port" +
                                 (n.kind == Kind::Pass ? "" : " of an element (junctions take many)"),
-                     {"first bond at " + loc_text(o.loc)});
+                     {"first bond at " + format_location(o.loc)});
   };
   int cls = -1, dcls = -1;
   if (n.kind == Kind::Pass) {
@@ -247,17 +246,17 @@ void Elaborator::check_connected() {
     if (n.kind == Kind::Pass) {
       if (n.outer_edge < 0) {
         const Instance& c = *n.port_of;
-        throw ModelError(c.loc, "found port '" + n.name + "' of " + c.path + " (component " + c.type +
+        throw SourceError(c.loc, "found port '" + n.name + "' of " + c.path + " (component " + c.type +
                                     ") not connected, expected a bond to " + n.path,
-                         {"port declared at " + loc_text(n.loc)});
+                         {"port declared at " + format_location(n.loc)});
       }
     } else if (is_junction(n.kind)) {
       if (n.slot_edge.empty())
-        throw ModelError(n.loc, "found junction " + n.path + " without bonds, expected at least one bond");
+        throw SourceError(n.loc, "found junction " + n.path + " without bonds, expected at least one bond");
     } else {
       for (std::size_t i = 0; i < n.slot_edge.size(); ++i)
         if (n.slot_edge[i] < 0)
-          throw ModelError(n.loc, std::string("found ") +
+          throw SourceError(n.loc, std::string("found ") +
                                       (is_two_port(n.kind) ? (i == 0 ? "port p1 of " : "port p2 of ") : "") +
                                       kind_name(n.kind) + " element " + n.path +
                                       " not connected, expected a bond to it");

@@ -38,7 +38,7 @@ bool is_junction(Kind k);
 bool is_two_port(Kind k);
 
 // Thrown by evaluation in constant mode when an expression is not a constant; callers
-// turn it into a located ModelError or defer the expression.
+// turn it into a located SourceError or defer the expression.
 struct NotConstant {
   SourceLoc loc;
   std::string what;  // "time t", "signal x", ...
@@ -281,7 +281,6 @@ class ConstGuard {
   bool saved_;
 };
 
-std::string loc_text(const SourceLoc& l);
 std::string element_name(std::size_t i, int rows, int cols);  // "[2]" or "[1,3]"; "" for a scalar
 
 }  // namespace bondsim::graph::detail

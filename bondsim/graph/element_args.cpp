@@ -1,11 +1,10 @@
 // Element arguments: evaluated as constants when they are (stage 1, so their shapes fix
 // bond dimensions early), else once the dimensions they depend on are known (stage 3).
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/graph/elaborator.h"
 
 namespace bondsim::graph::detail {
 
-using dae::ModelError;
 
 namespace {
 
@@ -32,7 +31,7 @@ void Elaborator::apply_arg_dims(int node, const std::string& name, const Value& 
   RawNode& n = nodes_[static_cast<std::size_t>(node)];
   const ElemArg& a = n.args.at(name);
   const std::string what = arg_role(n.kind, name) + " of " + kind_name(n.kind) + " element " + n.path;
-  if (v.is_string) throw ModelError(a.loc, "found a string as " + what + ", expected a number, vector or matrix");
+  if (v.is_string) throw SourceError(a.loc, "found a string as " + what + ", expected a number, vector or matrix");
   const std::string why = what + " is " + shape_text(v);
   if (name == "m" || name == "r") {  // TF, GY, MTF, MGY
     if (v.is_scalar()) unify(n.slot_class[0], n.slot_class[1], a.loc, "p1 and p2 of " + n.path);
@@ -45,13 +44,13 @@ void Elaborator::apply_arg_dims(int node, const std::string& name, const Value& 
   if (name == "I" || name == "C" || name == "k" || name == "R") {
     if (v.is_scalar()) return;  // a scalar applies to every component of the bond
     if (v.rows != v.cols)
-      throw ModelError(a.loc, "found " + shape_text(v) + " as " + what + ", expected a scalar or a square matrix");
+      throw SourceError(a.loc, "found " + shape_text(v) + " as " + what + ", expected a scalar or a square matrix");
     set_dim(n.slot_class[0], v.rows, a.loc, why);
     return;
   }
   // e, f, q0, f0, p0: vectors
   if (v.cols != 1)
-    throw ModelError(a.loc, "found " + shape_text(v) + " as " + what + ", expected a scalar or a vector");
+    throw SourceError(a.loc, "found " + shape_text(v) + " as " + what + ", expected a scalar or a vector");
   const bool initial = name == "q0" || name == "f0" || name == "p0";
   if (initial && v.is_scalar()) return;  // broadcast
   set_dim(n.slot_class[0], v.rows, a.loc, why);
@@ -98,7 +97,7 @@ void Elaborator::ensure_args(int node) {
   if (complete) return;
   if (args_busy_.size() < nodes_.size()) args_busy_.resize(nodes_.size(), false);
   if (args_busy_[static_cast<std::size_t>(node)])
-    throw ModelError(n.loc, "found the arguments of " + n.path + " depending on themselves, expected "
+    throw SourceError(n.loc, "found the arguments of " + n.path + " depending on themselves, expected "
                             "an explicit dependence (use a variable and an equation)");
   args_busy_[static_cast<std::size_t>(node)] = true;
   struct Reset {
@@ -148,7 +147,7 @@ Value Elaborator::square_param(const RawNode& n, const std::string& name, int di
     return m;
   }
   if (v.rows != dim || v.cols != dim)
-    throw ModelError(n.args.at(name).loc, "found " + shape_text(v) + " as " + name + " of " + n.path +
+    throw SourceError(n.args.at(name).loc, "found " + shape_text(v) + " as " + name + " of " + n.path +
                                               ", expected a scalar or " + shape_text(dim, dim));
   return v;
 }
@@ -156,7 +155,7 @@ Value Elaborator::square_param(const RawNode& n, const std::string& name, int di
 void Elaborator::check_vector_arg(const RawNode& n, const std::string& name, const Value& v, int dim) {
   if (v.is_scalar() && (dim == 1 || name == "q0" || name == "f0" || name == "p0")) return;
   if (v.cols != 1 || v.rows != dim)
-    throw ModelError(n.args.at(name).loc, "found " + shape_text(v) + " as " + arg_role(n.kind, name) + " of " +
+    throw SourceError(n.args.at(name).loc, "found " + shape_text(v) + " as " + arg_role(n.kind, name) + " of " +
                                               n.path + ", expected " + shape_text(dim, 1) +
                                               " (the dimension of its bond)");
 }

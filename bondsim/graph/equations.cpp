@@ -4,12 +4,11 @@
 // run defaults).
 #include <cmath>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/graph/elaborator.h"
 
 namespace bondsim::graph::detail {
 
-using dae::ModelError;
 using lang::StmtKind;
 
 namespace {
@@ -44,7 +43,7 @@ void Elaborator::add_residuals(const Value& r, const std::string& origin, const 
     const ExprId id = r.e[i];
     if (sys_.pool.is_const(id)) {
       if (sys_.pool.node(id).value == 0.0) continue;  // an identity such as 0 = 0
-      throw ModelError(loc, "found an equation that can never hold (" + origin + " reduces to " +
+      throw SourceError(loc, "found an equation that can never hold (" + origin + " reduces to " +
                                 std::to_string(sys_.pool.node(id).value) + " = 0), expected a relation between unknowns");
     }
     dae::Equation eq;
@@ -60,7 +59,7 @@ void Elaborator::add_equation(const Value& lhs, const Value& rhs, const std::str
   alg_.require_numeric(lhs, "the left side of an equation", loc);
   alg_.require_numeric(rhs, "the right side of an equation", loc);
   if (!lhs.same_shape(rhs))
-    throw ModelError(loc, "found an equation between " + shape_text(lhs) + " and " + shape_text(rhs) + " (" + origin +
+    throw SourceError(loc, "found an equation between " + shape_text(lhs) + " and " + shape_text(rhs) + " (" + origin +
                               "), expected both sides of the same shape");
   add_residuals(alg_.sub(lhs, rhs, loc), origin, loc);
 }
@@ -94,7 +93,7 @@ void Elaborator::element_equations(RawNode& n) {
           std::vector<double> f0 = constant_values(sys_.pool, v0);
           if (f0.size() == 1 && d0 > 1) f0.assign(static_cast<std::size_t>(d0), f0[0]);
           if (by_p && !solve_small(constant_values(sys_.pool, M), f0, d0))
-            throw ModelError(n.args.at("p0").loc, "found p0 for " + n.path + " with a singular inertia, expected an invertible I");
+            throw SourceError(n.args.at("p0").loc, "found p0 for " + n.path + " with a singular inertia, expected an invertible I");
           // The state is the bond's flow itself: its start is the initial flow.
           const NetBond& b = bonds_[static_cast<std::size_t>(n.slot_bond[0])];
           for (std::size_t i = 0; i < f0.size(); ++i) {
@@ -103,7 +102,7 @@ void Elaborator::element_equations(RawNode& n) {
             dae::Variable& var = sys_.vars[b.f[i]];
             const double start = sign * f0[i];
             if (var.start_fixed && var.start != start)
-              throw ModelError(n.loc, "found a second initial flow for bond " + b.name + " (from " + n.path +
+              throw SourceError(n.loc, "found a second initial flow for bond " + b.name + " (from " + n.path +
                                           "), expected one initial value per bond");
             var.start = start;
             var.start_fixed = true;
@@ -112,7 +111,7 @@ void Elaborator::element_equations(RawNode& n) {
         return;
       }
       if (has_arg(n, "f0"))
-        throw ModelError(n.args.at("f0").loc, "found f0 for " + n.path + ", whose inertia is not constant, "
+        throw SourceError(n.args.at("f0").loc, "found f0 for " + n.path + ", whose inertia is not constant, "
                                               "expected p0 (the initial momentum)");
       const Value p = state_of(id);
       add_equation(e, der(p), origin + ": e = der(p)", n.loc);
@@ -143,7 +142,7 @@ void Elaborator::element_equations(RawNode& n) {
       Value M = arg(n, name);
       if (M.is_scalar()) M = square_param(n, name, d0);
       if (M.rows != d1 || M.cols != d0)
-        throw ModelError(n.args.at(name).loc, "found " + shape_text(M) + " as the modulus of " + n.path +
+        throw SourceError(n.args.at(name).loc, "found " + shape_text(M) + " as the modulus of " + n.path +
                                                   ", expected " + shape_text(d1, d0) + " (rows: p2, columns: p1)");
       const Value e1 = port_e(id, 0), f1 = port_f(id, 0), e2 = port_e(id, 1), f2 = port_f(id, 1);
       const Value Mt = alg_.transpose(M, n.loc);
@@ -201,10 +200,10 @@ void Elaborator::statement_equations(Instance& inst) {
         const Value v = eval(*s.value, inst);
         const std::string column = inst.sub(s.name);
         if (!v.is_scalar())
-          throw ModelError(lang::first_loc(*s.value), "found " + shape_text(v) + " for result column " + column +
+          throw SourceError(lang::first_loc(*s.value), "found " + shape_text(v) + " for result column " + column +
                                              ", expected a scalar (one output per column, e.g. " + s.name + "_x)");
         if (column == "t_s" || !columns_.insert(column).second)
-          throw ModelError(s.name_loc, "found a second result column " + column + ", expected unique column names" +
+          throw SourceError(s.name_loc, "found a second result column " + column + ", expected unique column names" +
                                            (column == "t_s" ? " (t_s is the time column)" : ""));
         sys_.outputs.push_back({column, v.e[0], s.name_loc});
         break;
@@ -224,9 +223,9 @@ void Elaborator::statement_equations(Instance& inst) {
 
 void Elaborator::run_defaults(Instance& inst, const Stmt& s) {
   if (inst.parent)
-    throw ModelError(s.loc, "found run settings in component " + inst.type + ", expected them only in the model");
+    throw SourceError(s.loc, "found run settings in component " + inst.type + ", expected them only in the model");
   if (run_at_)
-    throw ModelError(s.loc, "found a second 'run' statement, expected one", {"first at " + loc_text(*run_at_)});
+    throw SourceError(s.loc, "found a second 'run' statement, expected one", {"first at " + format_location(*run_at_)});
   run_at_ = s.loc;
   for (const lang::Arg& a : s.args) {
     const double v = eval_number(*a.value, inst, "run setting " + a.name);
@@ -237,11 +236,11 @@ void Elaborator::run_defaults(Instance& inst, const Stmt& s) {
     else if (a.name == "atol") slot = &sys_.defaults.atol;
     else if (a.name == "max_step") slot = &sys_.defaults.max_step;
     else
-      throw ModelError(a.loc, "found unknown run setting '" + a.name +
+      throw SourceError(a.loc, "found unknown run setting '" + a.name +
                                   "', expected one of: t_end, output_interval, rtol, atol, max_step");
     if (!(v > 0.0) || !std::isfinite(v))
-      throw ModelError(lang::first_loc(*a.value), "found " + std::to_string(v) + " for run setting " + a.name + ", expected a positive number");
-    if (slot->has_value()) throw ModelError(a.loc, "found a second value for run setting " + a.name + ", expected one");
+      throw SourceError(lang::first_loc(*a.value), "found " + std::to_string(v) + " for run setting " + a.name + ", expected a positive number");
+    if (slot->has_value()) throw SourceError(a.loc, "found a second value for run setting " + a.name + ", expected one");
     *slot = v;
   }
 }
@@ -253,24 +252,24 @@ void Elaborator::ipc_block(Instance& inst, const Stmt& s) {
     if (a.name == "server") {
       const Value v = eval_const(*a.value, inst, "the ipc server");
       if (!v.is_string)
-        throw ModelError(lang::first_loc(*a.value), "found " + shape_text(v) + " as the ipc server, expected a string: "
+        throw SourceError(lang::first_loc(*a.value), "found " + shape_text(v) + " as the ipc server, expected a string: "
                                        "\"\" (this computer, named pipes) or \"HOST:PORT\" (TCP)");
       spec.server = v.str;
     } else if (a.name == "interval") {
       spec.interval = eval_number(*a.value, inst, "the ipc exchange interval");
       if (!(spec.interval >= 0.0))
-        throw ModelError(lang::first_loc(*a.value), "found a negative ipc interval, expected seconds >= 0 (0: every output)");
+        throw SourceError(lang::first_loc(*a.value), "found a negative ipc interval, expected seconds >= 0 (0: every output)");
     } else {
-      throw ModelError(a.loc, "found unknown ipc setting '" + a.name + "', expected server or interval");
+      throw SourceError(a.loc, "found unknown ipc setting '" + a.name + "', expected server or interval");
     }
   }
   for (const lang::Arg& snd : s.sends) {
     for (const auto& other : spec.sends)
       if (other.name == snd.name)
-        throw ModelError(snd.loc, "found a second send '" + snd.name + "', expected unique names");
+        throw SourceError(snd.loc, "found a second send '" + snd.name + "', expected unique names");
     const Value v = eval(*snd.value, inst);
     if (!v.is_scalar())
-      throw ModelError(lang::first_loc(*snd.value), "found " + shape_text(v) + " sent as " + snd.name + ", expected a scalar");
+      throw SourceError(lang::first_loc(*snd.value), "found " + shape_text(v) + " sent as " + snd.name + ", expected a scalar");
     spec.sends.push_back({snd.name, v.e[0]});
   }
   for (const lang::Arg& r : s.receives) {
@@ -279,7 +278,7 @@ void Elaborator::ipc_block(Instance& inst, const Stmt& s) {
       spec.receives.push_back(i);
       // A received signal is also a result column, so a run records what came back.
       if (!columns_.insert(r.name).second)
-        throw ModelError(r.loc, "found received " + r.name + " that is also a result column, expected unique names");
+        throw SourceError(r.loc, "found received " + r.name + " that is also a result column, expected unique names");
       sys_.outputs.push_back({r.name, sys_.pool.input(i), r.loc});
     }
   }
@@ -298,7 +297,7 @@ void Elaborator::annotation(Instance& inst, const Stmt& s) {
     else if (v.is_scalar()) out = sys_.pool.node(v.e[0]).value;
     else out = dae::Annotation::Matrix{v.rows, v.cols, constant_values(sys_.pool, v)};
     if (!an.fields.emplace(a.name, std::move(out)).second)
-      throw ModelError(a.loc, "found a second field " + a.name + " in annotation " + s.name + ", expected one");
+      throw SourceError(a.loc, "found a second field " + a.name + " in annotation " + s.name + ", expected one");
   }
   sys_.annotations.push_back(std::move(an));
 }

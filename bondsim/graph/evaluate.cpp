@@ -5,13 +5,12 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/graph/builtins.h"
 #include "bondsim/graph/elaborator.h"
 
 namespace bondsim::graph::detail {
 
-using dae::ModelError;
 using dae::Op;
 using lang::ExprKind;
 
@@ -36,7 +35,7 @@ Value Elaborator::eval_const(const Expr& e, Instance& scope, const std::string& 
   try {
     return eval(e, scope);
   } catch (const NotConstant& nc) {
-    throw ModelError(nc.loc, "found " + nc.what + " in " + what +
+    throw SourceError(nc.loc, "found " + nc.what + " in " + what +
                                  ", expected a constant expression (numbers, parameters, constant signals)");
   }
 }
@@ -44,14 +43,14 @@ Value Elaborator::eval_const(const Expr& e, Instance& scope, const std::string& 
 double Elaborator::eval_number(const Expr& e, Instance& scope, const std::string& what) {
   const Value v = eval_const(e, scope, what);
   if (!v.is_scalar())
-    throw ModelError(e.loc, "found " + shape_text(v) + " as " + what + ", expected a number");
+    throw SourceError(e.loc, "found " + shape_text(v) + " as " + what + ", expected a number");
   return sys_.pool.node(v.e[0]).value;
 }
 
 int Elaborator::eval_int(const Expr& e, Instance& scope, const std::string& what, int min_value) {
   const double d = eval_number(e, scope, what);
   if (d != std::floor(d) || d < min_value || d > 1e6)
-    throw ModelError(e.loc, "found " + std::to_string(d) + " as " + what + ", expected an integer >= " +
+    throw SourceError(e.loc, "found " + std::to_string(d) + " as " + what + ", expected an integer >= " +
                                 std::to_string(min_value));
   return static_cast<int>(d);
 }
@@ -90,7 +89,7 @@ Value Elaborator::eval(const Expr& e, Instance& scope) {
     }
     case ExprKind::Index: return eval_index(e, scope);
     case ExprKind::Range:
-      throw ModelError(e.loc, "found a range 'a:b' outside an index, expected it only inside v[...]");
+      throw SourceError(e.loc, "found a range 'a:b' outside an index, expected it only inside v[...]");
     case ExprKind::Matrix: return eval_matrix(e, scope);
     case ExprKind::Transpose: return alg_.transpose(eval(*e.args[0], scope), e.loc);
   }
@@ -111,7 +110,7 @@ Ref Elaborator::lookup(Instance& scope, const std::string& name, const SourceLoc
       r.value = Value::scalar(sys_.pool.constant(std::numbers::pi));
       return r;
     }
-    throw ModelError(loc, "found unknown name '" + name + "', expected a parameter, signal, variable, "
+    throw SourceError(loc, "found unknown name '" + name + "', expected a parameter, signal, variable, "
                           "element, port or sub-component of " + scope_name(scope));
   }
   Symbol& sym = it->second;
@@ -170,17 +169,17 @@ Ref Elaborator::member(const Ref& r, const std::string& field, const SourceLoc& 
   switch (r.kind) {
     case Ref::Kind::Instance: return lookup(*r.inst, field, loc);
     case Ref::Kind::Value:
-      throw ModelError(loc, "found '." + field + "' after '" + r.text +
+      throw SourceError(loc, "found '." + field + "' after '" + r.text +
                                 "', which is a value, expected an element, port or sub-component before '.'");
     case Ref::Kind::Port: {
       if (field == "e") { sensor("effort"); out.value = pass_e(r.node); return out; }
       if (field == "f") { sensor("flow"); out.value = pass_f(r.node); return out; }
-      throw ModelError(loc, "found member '" + field + "' of port " + r.text + ", expected e or f");
+      throw SourceError(loc, "found member '" + field + "' of port " + r.text + ", expected e or f");
     }
     case Ref::Kind::Slot: {
       if (field == "e") { sensor("effort"); out.value = port_e(r.node, r.slot); return out; }
       if (field == "f") { sensor("flow"); out.value = port_f(r.node, r.slot); return out; }
-      throw ModelError(loc, "found member '" + field + "' of port " + r.text + ", expected e or f");
+      throw SourceError(loc, "found member '" + field + "' of port " + r.text + ", expected e or f");
     }
     case Ref::Kind::Node: break;
   }
@@ -198,7 +197,7 @@ Ref Elaborator::member(const Ref& r, const std::string& field, const SourceLoc& 
       out.value = std::move(v);
       return out;
     }
-    throw ModelError(loc, std::string("found member '") + field + "' of " + (zero ? "0" : "1") +
+    throw SourceError(loc, std::string("found member '") + field + "' of " + (zero ? "0" : "1") +
                               "-junction " + n.path + ", expected " +
                               (zero ? "e (its common effort)" : "f (its common flow)"));
   }
@@ -209,14 +208,14 @@ Ref Elaborator::member(const Ref& r, const std::string& field, const SourceLoc& 
       out.slot = field == "p1" ? 0 : 1;
       return out;
     }
-    throw ModelError(loc, "found member '" + field + "' of " + kind_name(n.kind) + " element " + n.path +
+    throw SourceError(loc, "found member '" + field + "' of " + kind_name(n.kind) + " element " + n.path +
                               ", expected p1 or p2 (then .e or .f)");
   }
   if (field == "e") { sensor("effort"); out.value = port_e(r.node, 0); return out; }
   if (field == "f") { sensor("flow"); out.value = port_f(r.node, 0); return out; }
   if (field == "q" && n.kind == Kind::C) { sensor("displacement"); out.value = state_of(r.node); return out; }
   if (field == "p" && n.kind == Kind::I) { sensor("momentum"); out.value = state_of(r.node); return out; }
-  throw ModelError(loc, "found member '" + field + "' of " + kind_name(n.kind) + " element " + n.path +
+  throw SourceError(loc, "found member '" + field + "' of " + kind_name(n.kind) + " element " + n.path +
                             ", expected e or f" +
                             (n.kind == Kind::C ? std::string(" or q") : n.kind == Kind::I ? std::string(" or p") : std::string()));
 }
@@ -225,18 +224,18 @@ Value Elaborator::to_value(const Ref& r, const SourceLoc& loc) {
   switch (r.kind) {
     case Ref::Kind::Value: return r.value;
     case Ref::Kind::Instance:
-      throw ModelError(loc, "found sub-component '" + r.text + "' where a value is expected, expected one of its "
+      throw SourceError(loc, "found sub-component '" + r.text + "' where a value is expected, expected one of its "
                             "signals, parameters or element variables, e.g. " + r.text + ".NAME");
     case Ref::Kind::Port:
     case Ref::Kind::Slot:
-      throw ModelError(loc, "found port '" + r.text + "' where a value is expected, expected " + r.text +
+      throw SourceError(loc, "found port '" + r.text + "' where a value is expected, expected " + r.text +
                                 ".e or " + r.text + ".f");
     case Ref::Kind::Node: {
       const RawNode& n = nodes_[static_cast<std::size_t>(r.node)];
       std::string members = n.kind == Kind::Zero ? ".e" : n.kind == Kind::One ? ".f" :
                             is_two_port(n.kind) ? ".p1.e, .p2.f, ..." :
                             n.kind == Kind::C ? ".e, .f or .q" : n.kind == Kind::I ? ".e, .f or .p" : ".e or .f";
-      throw ModelError(loc, std::string("found ") + kind_name(n.kind) + (is_junction(n.kind) ? "-junction '" : " element '") +
+      throw SourceError(loc, std::string("found ") + kind_name(n.kind) + (is_junction(n.kind) ? "-junction '" : " element '") +
                                 r.text + "' where a value is expected, expected " + r.text + members);
     }
   }
@@ -246,7 +245,7 @@ Value Elaborator::to_value(const Ref& r, const SourceLoc& loc) {
 Value Elaborator::eval_signal(Instance& scope, Symbol& sym, const std::string& name) {
   if (sym.memo) return *sym.memo;
   if (sym.busy)
-    throw ModelError(sym.loc, "found signal " + scope.sub(name) + " defined in terms of itself, expected an "
+    throw SourceError(sym.loc, "found signal " + scope.sub(name) + " defined in terms of itself, expected an "
                               "explicit definition (use a variable and an equation for an implicit relation)");
   BusyGuard busy(sym.busy);
   const Expr& body = *sym.stmt->value;
@@ -259,7 +258,7 @@ Value Elaborator::eval_signal(Instance& scope, Symbol& sym, const std::string& n
 Value Elaborator::eval_input(Instance& scope, Symbol& sym, const std::string& name) {
   if (sym.memo) return *sym.memo;
   if (sym.busy)
-    throw ModelError(sym.loc, "found input " + scope.sub(name) + " bound to an expression that depends on "
+    throw SourceError(sym.loc, "found input " + scope.sub(name) + " bound to an expression that depends on "
                               "itself, expected an explicit value");
   BusyGuard busy(sym.busy);
   const Stmt& decl = *sym.stmt;
@@ -268,7 +267,7 @@ Value Elaborator::eval_input(Instance& scope, Symbol& sym, const std::string& na
     const int rows = eval_int(*decl.shape[0], scope, "the size of input " + scope.sub(name), 1);
     const int cols = decl.shape.size() > 1 ? eval_int(*decl.shape[1], scope, "the size of input " + scope.sub(name), 1) : 1;
     if (v.is_string || v.rows != rows || v.cols != cols)
-      throw ModelError(lang::first_loc(sym.bound ? *sym.bound : *decl.value),
+      throw SourceError(lang::first_loc(sym.bound ? *sym.bound : *decl.value),
                        "found " + shape_text(v) + " for input " + scope.sub(name) + ", expected " +
                            shape_text(rows, cols));
   }
@@ -280,7 +279,7 @@ Value Elaborator::eval_index(const Expr& e, Instance& scope) {
   const Value base = eval(*e.args[0], scope);
   alg_.require_numeric(base, "the indexed value", e.loc);
   const std::size_t nidx = e.args.size() - 1;
-  if (nidx > 2) throw ModelError(e.loc, "found " + std::to_string(nidx) + " indices, expected one or two");
+  if (nidx > 2) throw SourceError(e.loc, "found " + std::to_string(nidx) + " indices, expected one or two");
   auto range = [&](const Expr& ix, int extent, const char* what) {
     int lo, hi;
     if (ix.kind == ExprKind::Range) {
@@ -290,7 +289,7 @@ Value Elaborator::eval_index(const Expr& e, Instance& scope) {
       lo = hi = eval_int(ix, scope, std::string("a ") + what + " index", 1);
     }
     if (hi > extent || lo > hi)
-      throw ModelError(ix.loc, "found " + std::string(what) + " index " + std::to_string(lo) +
+      throw SourceError(ix.loc, "found " + std::string(what) + " index " + std::to_string(lo) +
                                    (lo != hi ? ":" + std::to_string(hi) : "") + " into " + shape_text(base) +
                                    ", expected 1.." + std::to_string(extent));
     return std::pair<int, int>{lo - 1, hi - 1};
@@ -298,7 +297,7 @@ Value Elaborator::eval_index(const Expr& e, Instance& scope) {
   std::pair<int, int> rr, cr{0, 0};
   if (nidx == 1) {
     if (base.cols != 1 && base.rows != 1)
-      throw ModelError(e.loc, "found one index into " + shape_text(base) + ", expected [row, column]");
+      throw SourceError(e.loc, "found one index into " + shape_text(base) + ", expected [row, column]");
     if (base.cols == 1) rr = range(*e.args[1], base.rows, "vector");
     else { rr = {0, 0}; cr = range(*e.args[1], base.cols, "vector"); }
   } else {
@@ -318,12 +317,12 @@ Value Elaborator::eval_matrix(const Expr& e, Instance& scope) {
     for (const auto& x : row) {
       const Value v = eval(*x, scope);
       if (!v.is_scalar())
-        throw ModelError(lang::first_loc(*x), "found " + shape_text(v) + " inside [...], expected scalars "
+        throw SourceError(lang::first_loc(*x), "found " + shape_text(v) + " inside [...], expected scalars "
                                  "(build from vectors with hcat(...) or vcat(...))");
       rows.back().push_back(v.e[0]);
     }
     if (rows.back().size() != rows.front().size())
-      throw ModelError(lang::first_loc(*row.front()), "found a row of " + std::to_string(rows.back().size()) +
+      throw SourceError(lang::first_loc(*row.front()), "found a row of " + std::to_string(rows.back().size()) +
                                              " entries, expected " + std::to_string(rows.front().size()) +
                                              " like the first row");
   }
@@ -336,7 +335,7 @@ Value Elaborator::eval_matrix(const Expr& e, Instance& scope) {
 Value Elaborator::integral(const Expr& call, Instance& scope) {
   if (const_mode_) throw NotConstant{call.loc, "integral()"};
   if (call.args.size() != 2)
-    throw ModelError(call.loc, "found " + std::to_string(call.args.size()) +
+    throw SourceError(call.loc, "found " + std::to_string(call.args.size()) +
                                    " arguments to integral, expected 2: integral(rate, initial value)");
   const auto key = std::make_pair(&call, static_cast<const Instance*>(&scope));
   if (auto it = integrals_.find(key); it != integrals_.end()) return it->second;
@@ -344,7 +343,7 @@ Value Elaborator::integral(const Expr& call, Instance& scope) {
   alg_.require_numeric(u, "the rate of integral()", call.args[0]->loc);
   const Value x0 = eval_const(*call.args[1], scope, "the initial value of integral()");
   if (!x0.is_scalar() && !x0.same_shape(u))
-    throw ModelError(lang::first_loc(*call.args[1]), "found " + shape_text(x0) + " as the initial value of integral() of " +
+    throw SourceError(lang::first_loc(*call.args[1]), "found " + shape_text(x0) + " as the initial value of integral() of " +
                                             shape_text(u) + ", expected the same shape or a scalar");
   std::string name;
   if (auto it = integral_names_.find(&call); it != integral_names_.end()) name = it->second;
@@ -364,11 +363,11 @@ Value Elaborator::integral(const Expr& call, Instance& scope) {
 Value Elaborator::registry_call(const Expr& e, Instance& scope) {
   const Builtin* b = builtin_registry().find(e.text);
   if (!b)
-    throw ModelError(e.loc, "found unknown function '" + e.text + "', expected a function of the language "
+    throw SourceError(e.loc, "found unknown function '" + e.text + "', expected a function of the language "
                             "(sin, cos, cross, skew, ...) or a registered builtin");
   const int n = static_cast<int>(e.args.size());
   if (n < b->min_args || n > b->max_args)
-    throw ModelError(e.loc, "found " + std::to_string(n) + (n == 1 ? " argument" : " arguments") + " to " +
+    throw SourceError(e.loc, "found " + std::to_string(n) + (n == 1 ? " argument" : " arguments") + " to " +
                                 e.text + ", expected " + b->signature);
   std::vector<BuiltinArg> args;
   for (int i = 0; i < n; ++i) {
@@ -384,10 +383,10 @@ Value Elaborator::registry_call(const Expr& e, Instance& scope) {
   ConstMatrix m;
   try {
     m = b->fn(args, ctx);
-  } catch (const ModelError&) {
+  } catch (const SourceError&) {
     throw;
   } catch (const std::exception& ex) {
-    throw ModelError(e.loc, std::string("found an error in ") + e.text + "(): " + ex.what() +
+    throw SourceError(e.loc, std::string("found an error in ") + e.text + "(): " + ex.what() +
                                 ", expected " + b->signature + " to succeed");
   }
   if (m.rows < 1 || m.cols < 1 || m.values.size() != static_cast<std::size_t>(m.rows * m.cols))

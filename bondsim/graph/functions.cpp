@@ -3,12 +3,11 @@
 // inv, det, rotx/roty/rotz, ...).  Unknown names go to the builtin registry.
 #include <map>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/graph/elaborator.h"
 
 namespace bondsim::graph::detail {
 
-using dae::ModelError;
 using dae::Op;
 
 namespace {
@@ -30,7 +29,7 @@ Value Elaborator::eval_call(const Expr& e, Instance& scope) {
   const std::size_t n = e.args.size();
   auto arity = [&](std::size_t lo, std::size_t hi, const char* signature) {
     if (n < lo || n > hi)
-      throw ModelError(e.loc, "found " + std::to_string(n) + " argument" + (n == 1 ? "" : "s") + " to " + f +
+      throw SourceError(e.loc, "found " + std::to_string(n) + " argument" + (n == 1 ? "" : "s") + " to " + f +
                                   ", expected " + signature);
   };
   auto arg = [&](std::size_t i) { return eval(*e.args[i], scope); };
@@ -39,7 +38,7 @@ Value Elaborator::eval_call(const Expr& e, Instance& scope) {
     Value v = arg(i);
     alg_.require_numeric(v, std::string(what) + " of " + f, loc(i));
     if (v.cols != 1 || (len > 0 && v.rows != len))
-      throw ModelError(loc(i), "found " + shape_text(v) + " as " + what + " of " + f + ", expected " +
+      throw SourceError(loc(i), "found " + shape_text(v) + " as " + what + " of " + f + ", expected " +
                                    (len > 0 ? shape_text(len, 1) : std::string("a vector")));
     return v;
   };
@@ -47,7 +46,7 @@ Value Elaborator::eval_call(const Expr& e, Instance& scope) {
     Value v = arg(i);
     alg_.require_numeric(v, "the argument of " + f, loc(i));
     if (v.rows != v.cols || v.rows > max_n)
-      throw ModelError(loc(i), "found " + shape_text(v) + " as the argument of " + f + ", expected a square matrix"
+      throw SourceError(loc(i), "found " + shape_text(v) + " as the argument of " + f + ", expected a square matrix"
                                " of size 1 to " + std::to_string(max_n));
     return v;
   };
@@ -77,7 +76,7 @@ Value Elaborator::eval_call(const Expr& e, Instance& scope) {
     try {
       for (ExprId x : v.e) r.e.push_back(ddt_(x));
     } catch (const std::domain_error&) {
-      throw ModelError(loc(0), "found der() of an expression that already contains der(), expected a "
+      throw SourceError(loc(0), "found der() of an expression that already contains der(), expected a "
                                "first derivative (introduce a variable for the rate)");
     }
     return r;
@@ -153,7 +152,7 @@ Value Elaborator::eval_call(const Expr& e, Instance& scope) {
       alg_.require_numeric(parts.back(), "argument " + std::to_string(i + 1) + " of " + f, loc(i));
       const bool ok = f == "hcat" ? parts.back().rows == parts[0].rows : parts.back().cols == parts[0].cols;
       if (!ok)
-        throw ModelError(loc(i), "found " + shape_text(parts.back()) + " in " + f + ", expected " +
+        throw SourceError(loc(i), "found " + shape_text(parts.back()) + " in " + f + ", expected " +
                                      (f == "hcat" ? std::to_string(parts[0].rows) + " rows"
                                                   : std::to_string(parts[0].cols) + " columns") +
                                      " like its first argument");
@@ -207,7 +206,7 @@ Value Elaborator::eval_call(const Expr& e, Instance& scope) {
       det = P.add(P.add(P.mul(a(0, 0), cof[0]), P.mul(a(0, 1), cof[1])), P.mul(a(0, 2), cof[2]));
     }
     if (f == "det") return Value::scalar(det);
-    if (P.is_const(det, 0.0)) throw ModelError(loc(0), "found a singular matrix in inv(), expected an invertible one");
+    if (P.is_const(det, 0.0)) throw SourceError(loc(0), "found a singular matrix in inv(), expected an invertible one");
     const int k = m.rows;
     Value r = Value::matrix(k, k, {});
     for (int i = 0; i < k; ++i)

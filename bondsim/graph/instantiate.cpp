@@ -2,18 +2,13 @@
 // their bodies (elements, junctions, ports, signals, variables).
 #include <cstdio>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/graph/elaborator.h"
 #include "bondsim/lang/parser.h"
 
 namespace bondsim::graph::detail {
 
-using dae::ModelError;
 using lang::StmtKind;
-
-std::string loc_text(const SourceLoc& l) {
-  return l.file + ":" + std::to_string(l.line) + ":" + std::to_string(l.column);
-}
 
 std::string element_name(std::size_t i, int rows, int cols) {
   if (rows * cols == 1) return "";
@@ -110,12 +105,12 @@ Elaborator::Elaborator(const lang::Program& prog, const std::filesystem::path& m
 
 void Elaborator::declare_symbol(Instance& inst, const std::string& name, Symbol sym) {
   if (reserved(name))
-    throw ModelError(sym.loc, "found '" + name + "' as a declared name, expected another name ('" +
+    throw SourceError(sym.loc, "found '" + name + "' as a declared name, expected another name ('" +
                                   name + "' is " + (name == "t" ? "the time" : "the constant pi") + ")");
   if (auto it = inst.symbols.find(name); it != inst.symbols.end())
-    throw ModelError(sym.loc, "found a second declaration of '" + name + "', expected one per name in " +
+    throw SourceError(sym.loc, "found a second declaration of '" + name + "', expected one per name in " +
                                   (inst.path.empty() ? std::string("the model") : inst.path),
-                     {"first declared at " + loc_text(it->second.loc)});
+                     {"first declared at " + format_location(it->second.loc)});
   inst.symbols.emplace(name, std::move(sym));
 }
 
@@ -145,7 +140,7 @@ Instance* Elaborator::instantiate(const lang::ComponentDef& def, Instance* paren
     std::string chain;
     for (std::size_t j = i; j < def_stack_.size(); ++j) chain += def_stack_[j]->name + " -> ";
     chain += def.name;
-    throw ModelError(decl ? decl->type_loc : def.loc,
+    throw SourceError(decl ? decl->type_loc : def.loc,
                      "found a recursive use of component " + def.name + " (" + chain +
                          "), expected a finite hierarchy of components");
   }
@@ -174,7 +169,7 @@ Instance* Elaborator::instantiate(const lang::ComponentDef& def, Instance* paren
     auto it = prog_.components.find(s.type);
     if (it == prog_.components.end()) continue;
     if (!s.shape.empty())
-      throw ModelError(s.shape[0]->loc, "found a dimension for instance " + inst.sub(s.name) + " of component " +
+      throw SourceError(s.shape[0]->loc, "found a dimension for instance " + inst.sub(s.name) + " of component " +
                                             s.type + ", expected none (its ports declare their dimensions)");
     Instance* child = instantiate(*it->second, &inst, &s, inst.sub(s.name));
     Symbol sym;
@@ -196,17 +191,17 @@ void Elaborator::bind_arguments(Instance& inst, const Stmt* decl) {
       if (s.kind == StmtKind::Parameter || s.kind == StmtKind::Input) accepted.push_back(s.name);
     for (const lang::Arg& a : decl->args) {
       if (a.name.empty())
-        throw ModelError(a.loc, "found a positional argument for component " + def.name +
+        throw SourceError(a.loc, "found a positional argument for component " + def.name +
                                     ", expected 'name = value'");
       bool ok = false;
       for (const auto& n : accepted) ok = ok || n == a.name;
       if (!ok)
-        throw ModelError(a.loc, "found unknown parameter '" + a.name + "' of component " +
+        throw SourceError(a.loc, "found unknown parameter '" + a.name + "' of component " +
                                     def.name + ", expected " +
                                     (accepted.empty() ? std::string("no arguments")
                                                       : "one of: " + join(accepted)));
       if (!given.emplace(a.name, &a).second)
-        throw ModelError(a.loc, "found a second value for '" + a.name + "', expected one");
+        throw SourceError(a.loc, "found a second value for '" + a.name + "', expected one");
     }
   }
   for (const Stmt& s : def.body) {
@@ -219,7 +214,7 @@ void Elaborator::bind_arguments(Instance& inst, const Stmt* decl) {
       v = eval_const(*s.value, inst, "parameter " + key);
     if (auto o = opts_.parameter_overrides.find(key); o != opts_.parameter_overrides.end()) {
       if (!v.is_scalar())
-        throw ModelError(s.name_loc, "found --set " + key + "=" + number_text(o->second) + " for parameter " + key +
+        throw SourceError(s.name_loc, "found --set " + key + "=" + number_text(o->second) + " for parameter " + key +
                                          ", which is " + shape_text(v) + ", expected --set only for scalar parameters");
       v = Value::scalar(sys_.pool.constant(o->second));
       used_overrides_.insert(key);
@@ -241,7 +236,7 @@ void Elaborator::bind_arguments(Instance& inst, const Stmt* decl) {
       sym.bound = it->second->value.get();
       sym.bound_scope = inst.parent;
     } else if (!s.value) {
-      throw ModelError(decl ? decl->name_loc : s.name_loc,
+      throw SourceError(decl ? decl->name_loc : s.name_loc,
                        decl ? "found no value for input '" + s.name + "' of " + inst.path +
                                   " (component " + def.name + "), expected an argument " +
                                   s.name + " = ..."
@@ -259,7 +254,7 @@ void Elaborator::declare(Instance& inst, const Stmt& s) {
       return;  // bind_arguments
     case StmtKind::Port: {
       if (!inst.parent)
-        throw ModelError(s.loc, "found a port in model " + inst.type +
+        throw SourceError(s.loc, "found a port in model " + inst.type +
                                     ", expected ports only in components");
       RawNode n;
       n.kind = Kind::Pass;
@@ -275,7 +270,7 @@ void Elaborator::declare(Instance& inst, const Stmt& s) {
       if (!s.unit.empty()) {
         const Domain* d = find_domain(s.unit);
         if (!d)
-          throw ModelError(s.name_loc, "found unknown domain \"" + s.unit + "\" for port " + n.path +
+          throw SourceError(s.name_loc, "found unknown domain \"" + s.unit + "\" for port " + n.path +
                                            ", expected one of: " + join(domain_names()));
         set_domain(n.slot_domain[0], d, s.name_loc, "port " + n.path + " is declared " + s.unit);
       }
@@ -318,7 +313,7 @@ void Elaborator::declare(Instance& inst, const Stmt& s) {
       }
       std::vector<std::string> comps;
       for (const auto& [name, def] : prog_.components) comps.push_back(name);
-      throw ModelError(s.type_loc,
+      throw SourceError(s.type_loc,
                        "found unknown element or component '" + s.type +
                            "', expected Se, Sf, I, C, R, TF, GY, MTF, MGY, 0, 1" +
                            (comps.empty() ? std::string(" or an imported component")
@@ -375,7 +370,7 @@ void Elaborator::declare_element(Instance& inst, const Stmt& s, Kind kind) {
   if (junction) {
     for (const lang::Arg& a : s.args)
       if (a.name != "domain")
-        throw ModelError(a.loc, "found an argument for junction " + n.path +
+        throw SourceError(a.loc, "found an argument for junction " + n.path +
                                     ", expected none but domain ('" + s.type + " " + s.name + ";')");
   } else {
     const ElementSpec& spec = *find_spec(s.type);
@@ -385,14 +380,14 @@ void Elaborator::declare_element(Instance& inst, const Stmt& s, Kind kind) {
       bool ok = false;
       for (const auto& x : spec.args) ok = ok || x == name;
       if (!ok)
-        throw ModelError(a.loc, "found unknown parameter '" + name + "' of " + s.type +
+        throw SourceError(a.loc, "found unknown parameter '" + name + "' of " + s.type +
                                     " element " + n.path + ", expected one of: " + join(spec.args));
       ElemArg ea;
       ea.expr = a.value.get();
       ea.loc = a.loc;
       ea.scope = &inst;
       if (!n.args.emplace(name, std::move(ea)).second)
-        throw ModelError(a.loc, "found a second value for '" + name + "' of " + n.path +
+        throw SourceError(a.loc, "found a second value for '" + name + "' of " + n.path +
                                     ", expected one");
     }
     auto count = [&](std::initializer_list<const char*> names) {
@@ -402,7 +397,7 @@ void Elaborator::declare_element(Instance& inst, const Stmt& s, Kind kind) {
     };
     auto need_one = [&](std::initializer_list<const char*> names, const std::string& what) {
       if (count(names) == 1) return;
-      throw ModelError(s.name_loc, std::string(count(names) ? "found more than one of " : "found none of ") +
+      throw SourceError(s.name_loc, std::string(count(names) ? "found more than one of " : "found none of ") +
                                        what + " for " + s.type + " element " + n.path +
                                        ", expected exactly one");
     };
@@ -412,7 +407,7 @@ void Elaborator::declare_element(Instance& inst, const Stmt& s, Kind kind) {
       case Kind::I:
         need_one({"I", "f"}, "I (inertia) or f (flow as a function of the momentum)");
         if (count({"f0", "p0"}) > 1)
-          throw ModelError(s.name_loc, "found both f0 and p0 for " + n.path + ", expected one initial value");
+          throw SourceError(s.name_loc, "found both f0 and p0 for " + n.path + ", expected one initial value");
         break;
       case Kind::C: need_one({"C", "k", "e"}, "C (compliance), k (stiffness) or e (effort as a function of the displacement)"); break;
       case Kind::R: need_one({"R", "e", "f"}, "R (resistance), e (effort law) or f (flow law)"); break;
@@ -434,7 +429,7 @@ const Domain* Elaborator::eval_domain(const lang::Arg& a, Instance& scope, const
   const Value v = eval_const(*a.value, scope, what);
   const Domain* d = v.is_string ? find_domain(v.str) : nullptr;
   if (!d)
-    throw ModelError(lang::first_loc(*a.value), "found " + (v.is_string ? "\"" + v.str + "\"" : shape_text(v)) +
+    throw SourceError(lang::first_loc(*a.value), "found " + (v.is_string ? "\"" + v.str + "\"" : shape_text(v)) +
                                                     " as " + what + ", expected one of: " + join(domain_names()));
   return d;
 }
@@ -457,7 +452,7 @@ void Elaborator::declare_variable(Instance& inst, const Stmt& s) {
       rows = v.rows;
       cols = v.cols;
     } else if (!v.is_scalar() && (v.rows != rows || v.cols != cols)) {
-      throw ModelError(lang::first_loc(*s.value), "found " + shape_text(v) + " as the initial value of " + path +
+      throw SourceError(lang::first_loc(*s.value), "found " + shape_text(v) + " as the initial value of " + path +
                                          ", expected " + shape_text(rows, cols) + " (or a scalar)");
     }
     start = constant_values(sys_.pool, v);
@@ -475,13 +470,13 @@ void Elaborator::declare_variable(Instance& inst, const Stmt& s) {
 
 void Elaborator::declare_receives(Instance& inst, const Stmt& s) {
   if (ipc_at_)
-    throw ModelError(s.loc, "found a second ipc block, expected one per model",
-                     {"first ipc block at " + loc_text(*ipc_at_)});
+    throw SourceError(s.loc, "found a second ipc block, expected one per model",
+                     {"first ipc block at " + format_location(*ipc_at_)});
   ipc_at_ = s.loc;
   for (const lang::Arg& r : s.receives) {
     for (const auto& in : sys_.inputs)
       if (in.name == r.name)
-        throw ModelError(r.loc, "found a second receive '" + r.name + "', expected unique names");
+        throw SourceError(r.loc, "found a second receive '" + r.name + "', expected unique names");
     dae::Input in;
     in.name = r.name;
     in.where = r.loc;

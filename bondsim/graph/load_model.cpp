@@ -1,13 +1,12 @@
 #include "bondsim/graph/load_model.h"
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/graph/elaborator.h"
 
 namespace bondsim::graph {
 
 namespace detail {
 
-using dae::ModelError;
 
 LoadedModel Elaborator::run() {
   instantiate(*prog_.model, nullptr, nullptr, "");
@@ -16,7 +15,7 @@ LoadedModel Elaborator::run() {
     if (used_overrides_.count(key)) continue;
     std::string known;
     for (const auto& line : sys_.parameters) known += (known.empty() ? "" : ", ") + line.substr(0, line.find(" = "));
-    throw ModelError(SourceLoc{model_file_.string(), 0, 0},
+    throw SourceError(SourceLoc{model_file_.string(), 0, 0},
                      "found --set " + key + ", which names no parameter of the model, expected one of: " +
                          (known.empty() ? std::string("(the model has no parameters)") : known));
   }

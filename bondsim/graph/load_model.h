@@ -22,7 +22,7 @@ struct LoadedModel {
 };
 
 // `model` is resolved by lang::resolve_model_path (a file, <path>.bgm, or
-// <path>/<basename>.bgm).  Throws dae::ModelError for every problem in the model.
+// <path>/<basename>.bgm).  Throws SourceError for every problem in the model.
 LoadedModel load_model(const std::filesystem::path& model, const LoadOptions& options);
 
 // Same, from text already in memory (tests); imports resolve from `file`'s folder.

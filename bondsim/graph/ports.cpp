@@ -5,7 +5,7 @@
 // half-arrow points the other way.
 #include <stdexcept>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/graph/elaborator.h"
 
 namespace bondsim::graph::detail {

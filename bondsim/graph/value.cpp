@@ -2,11 +2,10 @@
 
 #include <stdexcept>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 
 namespace bondsim::graph {
 
-using dae::ModelError;
 using dae::Op;
 
 std::string shape_text(int rows, int cols) {
@@ -39,11 +38,11 @@ std::vector<double> constant_values(const ExprPool& pool, const Value& v) {
 
 void Algebra::require_numeric(const Value& v, const std::string& what, const SourceLoc& loc) const {
   if (v.is_string)
-    throw ModelError(loc, "found a string as " + what + ", expected a number, vector or matrix");
+    throw SourceError(loc, "found a string as " + what + ", expected a number, vector or matrix");
 }
 
 void Algebra::require_scalar(const Value& v, const std::string& what, const SourceLoc& loc) const {
-  if (!v.is_scalar()) throw ModelError(loc, "found " + shape_text(v) + " as " + what + ", expected a scalar");
+  if (!v.is_scalar()) throw SourceError(loc, "found " + shape_text(v) + " as " + what + ", expected a scalar");
 }
 
 Value Algebra::elementwise(Op op, const Value& a, const Value& b, const char* sym,
@@ -51,7 +50,7 @@ Value Algebra::elementwise(Op op, const Value& a, const Value& b, const char* sy
   require_numeric(a, std::string("left operand of '") + sym + "'", loc);
   require_numeric(b, std::string("right operand of '") + sym + "'", loc);
   if (!a.same_shape(b))
-    throw ModelError(loc, "found operands " + shape_text(a) + " and " + shape_text(b) + " of '" +
+    throw SourceError(loc, "found operands " + shape_text(a) + " and " + shape_text(b) + " of '" +
                               sym + "', expected operands of the same shape");
   Value r = Value::matrix(a.rows, a.cols, {});
   r.e.reserve(a.size());
@@ -84,7 +83,7 @@ Value Algebra::mul(const Value& a, const Value& b, const SourceLoc& loc) {
     return r;
   }
   if (a.cols != b.rows)
-    throw ModelError(loc, "found " + shape_text(a) + " times " + shape_text(b) +
+    throw SourceError(loc, "found " + shape_text(a) + " times " + shape_text(b) +
                               ", expected the left operand's column count (" +
                               std::to_string(a.cols) + ") to equal the right's row count (" +
                               std::to_string(b.rows) + ")");
@@ -103,7 +102,7 @@ Value Algebra::div(const Value& a, const Value& b, const SourceLoc& loc) {
   require_numeric(a, "left operand of '/'", loc);
   require_numeric(b, "right operand of '/'", loc);
   if (!b.is_scalar())
-    throw ModelError(loc, "found a division by " + shape_text(b) + ", expected a scalar divisor");
+    throw SourceError(loc, "found a division by " + shape_text(b) + ", expected a scalar divisor");
   Value r = Value::matrix(a.rows, a.cols, {});
   for (ExprId x : a.e) r.e.push_back(pool_.div(x, b.e[0]));
   return r;
@@ -170,7 +169,7 @@ Value Algebra::select(const Value& c, const Value& a, const Value& b, const Sour
   require_numeric(a, "second argument of if()", loc);
   require_numeric(b, "third argument of if()", loc);
   if (!a.same_shape(b))
-    throw ModelError(loc, "found branches " + shape_text(a) + " and " + shape_text(b) +
+    throw SourceError(loc, "found branches " + shape_text(a) + " and " + shape_text(b) +
                               " in if(), expected branches of the same shape");
   Value r = Value::matrix(a.rows, a.cols, {});
   for (std::size_t i = 0; i < a.size(); ++i) r.e.push_back(pool_.select(c.e[0], a.e[i], b.e[i]));

@@ -14,7 +14,6 @@ namespace bondsim::graph {
 
 using dae::ExprId;
 using dae::ExprPool;
-using dae::SourceLoc;
 
 struct Value {
   bool is_string = false;
@@ -45,7 +44,7 @@ bool is_constant(const ExprPool& pool, const Value& v);
 // Values of a constant numeric Value (row-major); throws std::logic_error if not constant.
 std::vector<double> constant_values(const ExprPool& pool, const Value& v);
 
-// Algebra on values.  Shape errors throw dae::ModelError at `loc`.
+// Algebra on values.  Shape errors throw SourceError at `loc`.
 class Algebra {
  public:
   explicit Algebra(ExprPool& pool) : pool_(pool) {}

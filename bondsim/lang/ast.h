@@ -6,11 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "bondsim/dae/system.h"
+#include "diagnostics/source_error.h"
 
 namespace bondsim::lang {
-
-using dae::SourceLoc;
 
 enum class ExprKind {
   Number,     // number

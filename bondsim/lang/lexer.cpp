@@ -4,7 +4,7 @@
 #include <cerrno>
 #include <cstdlib>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 
 namespace bondsim::lang {
 
@@ -92,10 +92,10 @@ class Lexer {
   }
 
  private:
-  dae::SourceLoc here() const { return {file_, line_, col_}; }
+  SourceLoc here() const { return {file_, line_, col_}; }
 
-  [[noreturn]] void fail(const dae::SourceLoc& at, const std::string& msg) const {
-    throw dae::ModelError(at, msg);
+  [[noreturn]] void fail(const SourceLoc& at, const std::string& msg) const {
+    throw SourceError(at, msg);
   }
 
   void advance() {
@@ -116,7 +116,7 @@ class Lexer {
       if (at('/') && at('/', 1)) {
         while (i_ < s_.size() && s_[i_] != '\n') advance();
       } else if (at('/') && at('*', 1)) {
-        const dae::SourceLoc start = here();
+        const SourceLoc start = here();
         advance();
         advance();
         while (i_ < s_.size() && !(at('*') && at('/', 1))) advance();
@@ -168,7 +168,7 @@ class Lexer {
         break;
       }
       if (c == '\\') {
-        const dae::SourceLoc esc = here();
+        const SourceLoc esc = here();
         advance();
         if (i_ >= s_.size()) fail(esc, "found '\\' at end of file, expected an escape");
         const char n = s_[i_];

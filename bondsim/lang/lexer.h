@@ -10,7 +10,7 @@
 
 namespace bondsim::lang {
 
-// Throws dae::ModelError at the offending character; the last token is always Tok::End.
+// Throws SourceError at the offending character; the last token is always Tok::End.
 std::vector<Token> tokenize(std::string_view text, const std::string& file);
 
 }  // namespace bondsim::lang

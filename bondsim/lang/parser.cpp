@@ -2,7 +2,7 @@
 
 #include <array>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/lang/lexer.h"
 
 namespace bondsim::lang {
@@ -87,7 +87,7 @@ class Parser {
     return true;
   }
   [[noreturn]] void fail(const Token& t, const std::string& expected) const {
-    throw dae::ModelError(t.loc, "found " + describe(t) + ", expected " + expected);
+    throw SourceError(t.loc, "found " + describe(t) + ", expected " + expected);
   }
   const Token& expect(Tok k, const std::string& expected) {
     if (!at(k)) fail(peek(), expected);
@@ -119,7 +119,7 @@ class Parser {
     c.is_model = kw.text == "model";
     const Token& name = ident(std::string("a name after '") + kw.text + "'");
     if (is_statement_keyword(name.text))
-      throw dae::ModelError(name.loc, "found statement word '" + name.text + "' as a " +
+      throw SourceError(name.loc, "found statement word '" + name.text + "' as a " +
                                           kw.text + " name, expected another name");
     c.name = name.text;
     c.loc = name.loc;
@@ -196,7 +196,7 @@ class Parser {
     }
     if (at(Tok::String)) s.unit = next().text;  // the port's domain, e.g. "rotation"
     if (s.shape.size() > 1)
-      throw dae::ModelError(s.name_loc, "found a matrix shape for port " + s.name +
+      throw SourceError(s.name_loc, "found a matrix shape for port " + s.name +
                                             ", expected one dimension [n]");
     semicolon();
     return s;
@@ -351,7 +351,7 @@ class Parser {
     declared_name(s, "a name");
     optional_shape(s);
     if (s.shape.size() > 1)
-      throw dae::ModelError(s.name_loc, "found a matrix shape for " + s.name +
+      throw SourceError(s.name_loc, "found a matrix shape for " + s.name +
                                             ", expected one bond dimension [n]");
     if (at(Tok::LParen)) s.args = arg_list(true);
     semicolon();

@@ -5,7 +5,7 @@
 #include <set>
 #include <sstream>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/lang/parser.h"
 
 namespace bondsim::lang {
@@ -14,10 +14,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string loc_text(const SourceLoc& l) {
-  return l.file + ":" + std::to_string(l.line) + ":" + std::to_string(l.column);
-}
-
 bool is_file(const fs::path& p) {
   std::error_code ec;
   return fs::is_regular_file(p, ec);
@@ -25,7 +21,7 @@ bool is_file(const fs::path& p) {
 
 std::string read_text(const fs::path& p, const SourceLoc& from) {
   std::ifstream in(p, std::ios::binary);
-  if (!in) throw dae::ModelError(from, "cannot read file '" + p.string() + "', expected a readable model file");
+  if (!in) throw SourceError(from, "cannot read file '" + p.string() + "', expected a readable model file");
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -54,7 +50,7 @@ fs::path resolve_model_path(const fs::path& model) {
   if (is_file(inside)) return inside;
   std::vector<std::string> notes;
   for (const auto& t : tried) notes.push_back("tried " + t.string());
-  throw dae::ModelError(SourceLoc{model.string(), 0, 0},
+  throw SourceError(SourceLoc{model.string(), 0, 0},
                         "found no model file, expected a .bgm file or a folder holding <name>.bgm",
                         notes);
 }
@@ -111,22 +107,22 @@ class Loader {
     for (const auto& c : f.components) {
       if (c.is_model) {
         if (!is_model_file)
-          throw dae::ModelError(c.loc, "found model " + c.name + " in an imported library file, expected only components",
-                                {"imported at " + loc_text(from)});
+          throw SourceError(c.loc, "found model " + c.name + " in an imported library file, expected only components",
+                                {"imported at " + format_location(from)});
         if (prog_.model)
-          throw dae::ModelError(c.loc, "found a second model " + c.name + ", expected one model per file",
-                                {"first model " + prog_.model->name + " at " + loc_text(prog_.model->loc)});
+          throw SourceError(c.loc, "found a second model " + c.name + ", expected one model per file",
+                                {"first model " + prog_.model->name + " at " + format_location(prog_.model->loc)});
         prog_.model = &c;
         continue;
       }
       auto [it, fresh] = prog_.components.emplace(c.name, &c);
       if (!fresh)
-        throw dae::ModelError(c.loc, "found a second definition of component " + c.name +
+        throw SourceError(c.loc, "found a second definition of component " + c.name +
                                          ", expected one definition per name",
-                              {"first defined at " + loc_text(it->second->loc)});
+                              {"first defined at " + format_location(it->second->loc)});
     }
     if (is_model_file && !prog_.model)
-      throw dae::ModelError(SourceLoc{f.path, 1, 1},
+      throw SourceError(SourceLoc{f.path, 1, 1},
                             "found no model in the model file, expected 'model NAME { ... }'");
     const fs::path dir = file.parent_path();
     for (const auto& im : f.imports) load(find_import(im, dir), im.loc, false);
@@ -137,7 +133,7 @@ class Loader {
     if (!im.quoted) target += ".bgm";
     if (target.is_absolute()) {
       if (is_file(target)) return target;
-      throw dae::ModelError(im.loc, "found no file " + target.string() + " for import '" +
+      throw SourceError(im.loc, "found no file " + target.string() + " for import '" +
                                         im.target + "', expected an existing file");
     }
     const auto dirs = import_search_path(dir, model_file_, library_path_);
@@ -145,7 +141,7 @@ class Loader {
       if (is_file(d / target)) return (d / target).lexically_normal();
     std::vector<std::string> notes;
     for (const auto& d : dirs) notes.push_back("searched " + d.string());
-    throw dae::ModelError(im.loc, "found no file " + target.string() + " for import '" + im.target +
+    throw SourceError(im.loc, "found no file " + target.string() + " for import '" + im.target +
                                       "', expected it in one of the folders searched",
                           notes);
   }

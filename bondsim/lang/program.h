@@ -20,7 +20,7 @@ struct Program {
 
 // A MODEL argument: the path itself if it is a file, else `<path>.bgm`, else
 // `<path>/<basename>.bgm` (so `models/abb_irb1600` names models/abb_irb1600/abb_irb1600.bgm).
-// Throws dae::ModelError listing the candidates tried.
+// Throws SourceError listing the candidates tried.
 std::filesystem::path resolve_model_path(const std::filesystem::path& model);
 
 // Folders searched for `import NAME;` from a file in `importer_dir`, in order: that

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "bondsim/dae/system.h"
+#include "diagnostics/source_error.h"
 
 namespace bondsim::lang {
 
@@ -31,7 +31,7 @@ struct Token {
   Tok kind = Tok::End;
   std::string text;       // identifier, the literal's spelling, or the string's value
   double number = 0.0;
-  dae::SourceLoc loc;
+  SourceLoc loc;
 };
 
 // How a token is shown in "found X" diagnostics.

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <variant>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 
 namespace bondsim::multibody {
 
@@ -14,7 +14,7 @@ namespace {
 const dae::Annotation::Value& field(const dae::Annotation& a, const std::string& name) {
   const auto it = a.fields.find(name);
   if (it == a.fields.end())
-    throw dae::ModelError(a.where, "found a rigid_body annotation of " + a.path + " without field " + name +
+    throw SourceError(a.where, "found a rigid_body annotation of " + a.path + " without field " + name +
                                        ", expected joint, mass_kg, com_m, inertia_kgm2 and gravity_mps2");
   return it->second;
 }
@@ -22,7 +22,7 @@ const dae::Annotation::Value& field(const dae::Annotation& a, const std::string&
 double number(const dae::Annotation& a, const std::string& name) {
   const auto& v = field(a, name);
   if (const double* d = std::get_if<double>(&v)) return *d;
-  throw dae::ModelError(a.where, "found field " + name + " of the rigid_body annotation of " + a.path +
+  throw SourceError(a.where, "found field " + name + " of the rigid_body annotation of " + a.path +
                                      " not a number, expected a number");
 }
 
@@ -30,7 +30,7 @@ std::vector<double> matrix(const dae::Annotation& a, const std::string& name, in
   const auto& v = field(a, name);
   const auto* m = std::get_if<dae::Annotation::Matrix>(&v);
   if (!m || m->rows != rows || m->cols != cols)
-    throw dae::ModelError(a.where, "found field " + name + " of the rigid_body annotation of " + a.path +
+    throw SourceError(a.where, "found field " + name + " of the rigid_body annotation of " + a.path +
                                        " of the wrong shape, expected a " + std::to_string(rows) + "x" +
                                        std::to_string(cols) + (cols == 1 ? " vector" : " matrix"));
   return m->values;
@@ -46,7 +46,7 @@ std::vector<RigidBodyInfo> rigid_bodies(const dae::System& sys) {
     b.name = a.path;
     const double joint = number(a, "joint");
     if (!(joint >= 0.0 && joint == std::floor(joint)))
-      throw dae::ModelError(a.where, "found joint " + std::to_string(joint) + " in the rigid_body annotation of " +
+      throw SourceError(a.where, "found joint " + std::to_string(joint) + " in the rigid_body annotation of " +
                                          a.path + ", expected a whole number >= 0");
     b.joint = static_cast<int>(joint);
     b.mass_kg = number(a, "mass_kg");

@@ -28,7 +28,7 @@ struct RigidBodyInfo {
 };
 
 // Every rigid_body annotation, ordered by joint number (then name).  Throws
-// dae::ModelError at the annotation for a missing field or one of the wrong shape.
+// SourceError at the annotation for a missing field or one of the wrong shape.
 std::vector<RigidBodyInfo> rigid_bodies(const dae::System& sys);
 
 // {"model": ..., "rigid_bodies": [{"name", "joint", "mass_kg", "com_m": [x, y, z],

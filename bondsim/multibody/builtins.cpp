@@ -6,7 +6,7 @@
 #include <mutex>
 #include <string>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/multibody/builtins_part_search.h"
 #include "bondsim/multibody/mesh_mass_properties.h"
 #include "visual/meshfile/read_mesh.h"
@@ -42,14 +42,14 @@ const MassProperties& part_properties(const fs::path& file) {
 
 const std::string& part_name(const BuiltinArg& a, const BuiltinContext& ctx, const char* fn) {
   if (!a.is_string)
-    throw dae::ModelError(ctx.where, std::string("found a number as the part of ") + fn +
+    throw SourceError(ctx.where, std::string("found a number as the part of ") + fn +
                                          ", expected a part name in quotes");
   return a.text;
 }
 
 double scalar_arg(const BuiltinArg& a, const BuiltinContext& ctx, const char* fn, const char* what) {
   if (a.is_string || a.number.values.size() != 1)
-    throw dae::ModelError(ctx.where, std::string("found ") + (a.is_string ? "a string" : "a matrix") +
+    throw SourceError(ctx.where, std::string("found ") + (a.is_string ? "a string" : "a matrix") +
                                          " as the " + what + " of " + fn + ", expected a number");
   return a.number.values[0];
 }
@@ -59,7 +59,7 @@ double unit_arg(const std::vector<BuiltinArg>& args, std::size_t at, const Built
   if (args.size() <= at) return 0.001;
   const double u = scalar_arg(args[at], ctx, fn, "mesh unit");
   if (!(std::isfinite(u) && u > 0.0))
-    throw dae::ModelError(ctx.where, "found mesh unit " + std::to_string(u) + " in " + fn +
+    throw SourceError(ctx.where, "found mesh unit " + std::to_string(u) + " in " + fn +
                                          ", expected a length in metres > 0");
   return u;
 }
@@ -72,14 +72,14 @@ const MassProperties& lookup(const std::string& name, const BuiltinContext& ctx,
   if (!file) {
     std::vector<std::string> notes;
     for (const auto& f : folders) notes.push_back("searched " + f.string());
-    throw dae::ModelError(ctx.where, "found no mesh file for part \"" + name + "\" in " + fn +
+    throw SourceError(ctx.where, "found no mesh file for part \"" + name + "\" in " + fn +
                                          ", expected NAME.stl (or .obj/.ply/.off) in a part folder",
                           notes);
   }
   try {
     return part_properties(*file);
   } catch (const std::exception& e) {
-    throw dae::ModelError(ctx.where, "found part \"" + name + "\" unusable in " + fn +
+    throw SourceError(ctx.where, "found part \"" + name + "\" unusable in " + fn +
                                          ", expected a closed, outward-oriented triangle mesh",
                           {e.what()});
   }
@@ -101,7 +101,7 @@ ConstMatrix mesh_inertia(const std::vector<BuiltinArg>& args, const BuiltinConte
   const auto& p = lookup(part_name(args[0], ctx, "mesh_inertia"), ctx, "mesh_inertia");
   const double mass = scalar_arg(args[1], ctx, "mesh_inertia", "mass");
   if (!(std::isfinite(mass) && mass > 0.0))
-    throw dae::ModelError(ctx.where, "found mass " + std::to_string(mass) +
+    throw SourceError(ctx.where, "found mass " + std::to_string(mass) +
                                          " in mesh_inertia, expected a mass in kg > 0");
   const double u = unit_arg(args, 2, ctx, "mesh_inertia");
   // Unit-density inertia (mesh units^5) scaled to the solid of the given mass: the

@@ -72,7 +72,7 @@ class VisualLost : public std::runtime_error {
 class IpcExchange : public solve::InputExchange {
  public:
   // Connects and performs the handshake.  Throws ipc::Error (connect failed, rejected,
-  // ...) or dae::ModelError (send/receive names, ipc_layout.h).
+  // ...) or SourceError (send/receive names, ipc_layout.h).
   IpcExchange(const dae::IndexOneDae& model, IpcExchangeSettings settings);
   ~IpcExchange() override;
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 
 namespace bondsim::sinks {
 
@@ -20,7 +20,7 @@ IpcLayout ipc_layout(const dae::IndexOneDae& model) {
   for (const auto& send : spec.sends) {
     const std::size_t cut = send.name.rfind('_');
     if (cut == std::string::npos || cut == 0 || cut + 1 == send.name.size())
-      throw dae::ModelError(spec.where, "found send '" + send.name +
+      throw SourceError(spec.where, "found send '" + send.name +
                                             "' without a unit suffix, expected NAME_UNIT such as q1_rad (revolute) "
                                             "or x1_mm (prismatic)");
     out.signals.push_back({send.name, send.name.substr(cut + 1)});
@@ -32,7 +32,7 @@ IpcLayout ipc_layout(const dae::IndexOneDae& model) {
     for (int a = 0; a < 3; ++a)
       if (ends_with(in.name, kAxes[a]) && in.name.size() > 5) axis = a;
     if (axis < 0)
-      throw dae::ModelError(in.where, "found received '" + in.name +
+      throw SourceError(in.where, "found received '" + in.name +
                                           "', expected PROBE_x_mm, PROBE_y_mm or PROBE_z_mm (a probe's coordinate "
                                           "in mm, e.g. Point1_x_mm)");
     const std::string probe = in.name.substr(0, in.name.size() - 5);

@@ -28,7 +28,7 @@ struct IpcLayout {
   std::vector<Receive> receives;     // in the model's receive order
 };
 
-// Throws dae::ModelError (at the ipc block or the receive) for names that do not fit.
+// Throws SourceError (at the ipc block or the receive) for names that do not fit.
 // Precondition: model.ipc has a value.
 IpcLayout ipc_layout(const dae::IndexOneDae& model);
 

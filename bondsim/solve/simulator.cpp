@@ -20,11 +20,6 @@ std::string fmt(double v) {
   return buf;
 }
 
-std::string location(const dae::SourceLoc& w) {
-  if (w.file.empty()) return "";
-  return w.file + ":" + std::to_string(w.line) + ":" + std::to_string(w.column) + ": ";
-}
-
 // Why a restart failed, as an exception inside the run loop.
 struct RunFailure {
   std::string message;
@@ -92,7 +87,7 @@ struct Simulator::Impl {
 
   std::string relation_text(std::size_t k) const {
     const auto& r = model.relations()[k];
-    return location(r.where) + model.dae().text(r.node);
+    return location_prefix(r.where) + model.dae().text(r.node);
   }
 
   // Projection of the states onto the leftover constraints.  At t0 the model's fixed
@@ -126,7 +121,7 @@ struct Simulator::Impl {
     }
     if (!r.converged) {
       const auto& c = model.dae().constraints[r.worst];
-      throw RunFailure{location(c.where) + "cannot satisfy the constraint of " + c.origin +
+      throw RunFailure{location_prefix(c.where) + "cannot satisfy the constraint of " + c.origin +
                        " at t = " + fmt(t) + " s (residual " + fmt(r.residual) + ")"};
     }
     if (!initial) return;
@@ -134,7 +129,7 @@ struct Simulator::Impl {
       const auto& u = model.dae().unknowns[states[k]];
       const double moved = std::fabs(y()[states[k]] - target[k]);
       if (u.start_fixed && moved > 1e-9 * (1.0 + std::fabs(target[k])))
-        warnings.push_back(location(u.where) + "initial value " + u.name + " = " +
+        warnings.push_back(location_prefix(u.where) + "initial value " + u.name + " = " +
                            fmt(target[k]) + " changed to " + fmt(y()[states[k]]) +
                            " to satisfy the model's constraints");
     }

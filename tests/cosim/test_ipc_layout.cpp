@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "bondsim/dae/analysis.h"
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/graph/builtins.h"
 #include "bondsim/graph/load_model.h"
 #include "bondsim/multibody/builtins.h"
@@ -71,7 +71,7 @@ TEST(CosimIpcLayout, LocatedErrorsForNamesThatDoNotFit) {
   try {
     (void)bs::ipc_layout(load("bad_send.bgm"));
     FAIL() << "expected an error";
-  } catch (const bondsim::dae::ModelError& e) {
+  } catch (const bondsim::SourceError& e) {
     EXPECT_NE(std::string(e.what()).find("bad_send.bgm:7:3: error: found send 'angle' without a unit suffix, expected"),
               std::string::npos)
         << e.what();
@@ -79,7 +79,7 @@ TEST(CosimIpcLayout, LocatedErrorsForNamesThatDoNotFit) {
   try {
     (void)bs::ipc_layout(load("bad_receive.bgm"));
     FAIL() << "expected an error";
-  } catch (const bondsim::dae::ModelError& e) {
+  } catch (const bondsim::SourceError& e) {
     EXPECT_NE(std::string(e.what()).find("bad_receive.bgm:9:13: error: found received 'Point1_x_m', expected "
                                          "PROBE_x_mm, PROBE_y_mm or PROBE_z_mm"),
               std::string::npos)

@@ -4,7 +4,7 @@
 
 #include "bondsim/dae/analysis.h"
 #include "bondsim/dae/compiled.h"
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "tests/dae/system_builder.h"
 
 using namespace bondsim::dae;
@@ -81,8 +81,8 @@ TEST(Analysis, OutputOfADerivativeTheSystemDoesNotHaveIsAModelError) {
   sys.outputs[0].where = {"m.bgm", 7, 9};
   try {
     analyse(sys);
-    FAIL() << "expected a ModelError";
-  } catch (const ModelError& e) {
+    FAIL() << "expected a SourceError";
+  } catch (const bondsim::SourceError& e) {
     EXPECT_EQ(std::string(e.what()).rfind("m.bgm:7:9: error: output df uses der()", 0), 0u)
         << e.what();
   }

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "bondsim/dae/analysis.h"
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "tests/dae/system_builder.h"
 
 using namespace bondsim::dae;
@@ -13,7 +13,7 @@ namespace {
 std::string error_of(System sys) {
   try {
     analyse(sys);
-  } catch (const ModelError& e) {
+  } catch (const bondsim::SourceError& e) {
     return e.what();
   }
   return "";

@@ -2,7 +2,7 @@
 // instance, with number, string and matrix fields evaluated from its parameters.
 #include <gtest/gtest.h>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/graph/load_model.h"
 
 namespace {
@@ -59,14 +59,14 @@ TEST(Annotations, FieldsMustBeConstant) {
   try {
     load_model_text("model m {\n  annotate x (speed = 2 * t);\n}", "a.bgm", {});
     FAIL();
-  } catch (const bondsim::dae::ModelError& e) {
+  } catch (const bondsim::SourceError& e) {
     EXPECT_EQ(std::string(e.what()).rfind("a.bgm:2:27: error: found the time t in annotation field speed, expected a constant", 0), 0u)
         << e.what();
   }
   try {
     load_model_text("model m {\n  annotate x (a = 1, a = 2);\n}", "a.bgm", {});
     FAIL();
-  } catch (const bondsim::dae::ModelError& e) {
+  } catch (const bondsim::SourceError& e) {
     EXPECT_EQ(e.where().column, 22) << e.what();
   }
 }

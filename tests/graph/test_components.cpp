@@ -4,7 +4,7 @@
 // 1e-12 (a few flops on O(10) numbers).
 #include <gtest/gtest.h>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/graph/load_model.h"
 #include "tests/graph/system_eval.h"
 

@@ -3,7 +3,7 @@
 // not cross a TF or GY unless declared there; two domains meeting is an error.
 #include <gtest/gtest.h>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/graph/load_model.h"
 #include "tests/graph/system_eval.h"
 
@@ -76,7 +76,7 @@ TEST(Domains, Errors) {
   auto error = [](const std::string& text) {
     try {
       load_model_text(text, "d.bgm", {});
-    } catch (const bondsim::dae::ModelError& e) {
+    } catch (const bondsim::SourceError& e) {
       return std::string(e.what());
     }
     return std::string("no error");

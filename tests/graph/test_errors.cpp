@@ -2,12 +2,12 @@
 // and the found/expected text.  (Syntax and import errors: tests/lang.)
 #include <gtest/gtest.h>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/graph/load_model.h"
 
 namespace {
 
-using bondsim::dae::ModelError;
+using bondsim::SourceError;
 using bondsim::graph::load_model_text;
 using bondsim::graph::LoadOptions;
 
@@ -270,7 +270,7 @@ TEST_P(ElaborationError, ReportsLineColumnAndText) {
   try {
     load_model_text(c.text, "err.bgm", {});
     FAIL() << "no error for " << c.name;
-  } catch (const ModelError& e) {
+  } catch (const SourceError& e) {
     const std::string w = e.what();
     EXPECT_EQ(e.where().file, "err.bgm") << w;
     EXPECT_EQ(e.where().line, c.line) << w;
@@ -290,7 +290,7 @@ TEST(ElaborationErrors, SetOfAnUnknownParameter) {
   try {
     load_model_text("model m { parameter k = 1; }", "err.bgm", opt);
     FAIL();
-  } catch (const ModelError& e) {
+  } catch (const SourceError& e) {
     EXPECT_NE(std::string(e.what()).find("found --set kk, which names no parameter of the model, expected one of: k"),
               std::string::npos)
         << e.what();
@@ -303,7 +303,7 @@ TEST(ElaborationErrors, SetOfAVectorParameter) {
   try {
     load_model_text("model m {\n  parameter g = [0, 0, -9.81];\n}", "err.bgm", opt);
     FAIL();
-  } catch (const ModelError& e) {
+  } catch (const SourceError& e) {
     EXPECT_EQ(std::string(e.what()),
               "err.bgm:2:13: error: found --set g=1 for parameter g, which is a 3-vector, expected --set only for "
               "scalar parameters");
@@ -318,7 +318,7 @@ TEST(ElaborationErrors, DimensionNotesNameBothSources) {
   bond g -> spring;
 })", "err.bgm", {});
     FAIL();
-  } catch (const ModelError& e) {
+  } catch (const SourceError& e) {
     ASSERT_EQ(e.notes().size(), 2u) << e.what();
     EXPECT_NE(e.notes()[0].find("the effort of Se element g is a 3-vector with dimension 3 at err.bgm:2:9"),
               std::string::npos) << e.what();

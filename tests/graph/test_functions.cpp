@@ -8,7 +8,7 @@
 #include <cmath>
 #include <random>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/graph/builtins.h"
 #include "bondsim/graph/load_model.h"
 #include "tests/graph/system_eval.h"
@@ -214,7 +214,7 @@ TEST(Builtins, RegisteredFunctionWithStringAndMatrixArguments) {
   reg.add({"test_scaled_part", 2, 2, "test_scaled_part(name, factor)",
            [](const std::vector<bondsim::graph::BuiltinArg>& args, const bondsim::graph::BuiltinContext& ctx) {
              if (!args[0].is_string)
-               throw bondsim::dae::ModelError(ctx.where, "found a number, expected a part name");
+               throw bondsim::SourceError(ctx.where, "found a number, expected a part name");
              if (args[0].text == "bad") throw std::runtime_error("no part named bad");
              const double k = args[1].number.values[0];
              return bondsim::graph::ConstMatrix{3, 1, {k * 1, k * 2, k * static_cast<double>(args[0].text.size())}};
@@ -230,7 +230,7 @@ model m {
   auto error_of = [](const std::string& text) {
     try {
       load_model_text(text, "b.bgm", {});
-    } catch (const bondsim::dae::ModelError& e) {
+    } catch (const bondsim::SourceError& e) {
       return std::string(e.what());
     }
     return std::string("no error");

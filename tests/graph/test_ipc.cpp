@@ -3,7 +3,7 @@
 // the exchange interval and the server.
 #include <gtest/gtest.h>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/graph/load_model.h"
 #include "tests/graph/system_eval.h"
 
@@ -93,7 +93,7 @@ TEST(Ipc, ReceivedNameMustNotBeAColumnAlready) {
   try {
     load_model_text("model m {\n  output r = 1 * t;\n  ipc { receive r; }\n}", "m.bgm", {});
     FAIL();
-  } catch (const bondsim::dae::ModelError& e) {
+  } catch (const bondsim::SourceError& e) {
     // The received name is declared in the model's namespace; the output is a column.
     EXPECT_EQ(e.where().line, 3) << e.what();
   }

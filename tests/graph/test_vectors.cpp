@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/graph/load_model.h"
 #include "tests/graph/system_eval.h"
 

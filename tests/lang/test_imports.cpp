@@ -7,13 +7,13 @@
 #include <filesystem>
 #include <fstream>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/lang/program.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-using bondsim::dae::ModelError;
+using bondsim::SourceError;
 using bondsim::lang::load_program;
 using bondsim::lang::resolve_model_path;
 
@@ -75,7 +75,7 @@ TEST_F(Imports, NotFoundListsTheFoldersSearched) {
   try {
     load_program(model, {root_ / "extra"});
     FAIL();
-  } catch (const ModelError& e) {
+  } catch (const SourceError& e) {
     EXPECT_EQ(e.where().line, 3);
     EXPECT_EQ(e.where().column, 3);
     const std::string w = e.what();
@@ -91,7 +91,7 @@ TEST_F(Imports, DuplicateComponentAndModelInLibrary) {
   try {
     load_program(model, {});
     FAIL();
-  } catch (const ModelError& e) {
+  } catch (const SourceError& e) {
     EXPECT_NE(std::string(e.what()).find("second definition of component Same"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("first defined at"), std::string::npos) << e.what();
   }
@@ -100,7 +100,7 @@ TEST_F(Imports, DuplicateComponentAndModelInLibrary) {
   try {
     load_program(model, {});
     FAIL();
-  } catch (const ModelError& e) {
+  } catch (const SourceError& e) {
     EXPECT_EQ(e.where().line, 1);
     EXPECT_EQ(e.where().column, 7);
     EXPECT_NE(std::string(e.what()).find("in an imported library file"), std::string::npos) << e.what();
@@ -109,7 +109,7 @@ TEST_F(Imports, DuplicateComponentAndModelInLibrary) {
 
 TEST_F(Imports, ModelFileWithoutModel) {
   const auto model = write("m/lib_only.bgm", "component A { }\n");
-  EXPECT_THROW(load_program(model, {}), ModelError);
+  EXPECT_THROW(load_program(model, {}), SourceError);
 }
 
 TEST_F(Imports, ModelPathResolution) {
@@ -122,7 +122,7 @@ TEST_F(Imports, ModelPathResolution) {
   try {
     resolve_model_path(root_ / "models/none");
     FAIL();
-  } catch (const ModelError& e) {
+  } catch (const SourceError& e) {
     EXPECT_NE(std::string(e.what()).find("note: tried " + (root_ / "models/none.bgm").string()), std::string::npos);
   }
 }

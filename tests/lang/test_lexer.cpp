@@ -2,12 +2,12 @@
 // lexical errors with their exact location.
 #include <gtest/gtest.h>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/lang/lexer.h"
 
 namespace {
 
-using bondsim::dae::ModelError;
+using bondsim::SourceError;
 using bondsim::lang::Tok;
 using bondsim::lang::tokenize;
 
@@ -56,7 +56,7 @@ void expect_error(const std::string& text, int line, int col, const std::string&
   try {
     tokenize(text, "e.bgm");
     FAIL() << "no error for: " << text;
-  } catch (const ModelError& e) {
+  } catch (const SourceError& e) {
     EXPECT_EQ(e.where().line, line) << e.what();
     EXPECT_EQ(e.where().column, col) << e.what();
     EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();

@@ -2,13 +2,13 @@
 // and syntax errors with their exact line and column.
 #include <gtest/gtest.h>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/lang/parser.h"
 
 namespace {
 
 using namespace bondsim::lang;
-using bondsim::dae::ModelError;
+using bondsim::SourceError;
 
 // Prints an expression fully parenthesised, to check the tree's shape.
 std::string show(const Expr& e) {
@@ -165,7 +165,7 @@ void expect_syntax_error(const std::string& text, int line, int col, const std::
   try {
     parse(text, "s.bgm");
     FAIL() << "no error for:\n" << text;
-  } catch (const ModelError& e) {
+  } catch (const SourceError& e) {
     const std::string w = e.what();
     EXPECT_EQ(e.where().line, line) << w;
     EXPECT_EQ(e.where().column, col) << w;

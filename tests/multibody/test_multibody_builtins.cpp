@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include "bondsim/dae/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "bondsim/graph/builtins.h"
 #include "bondsim/graph/load_model.h"
 #include "bondsim/multibody/builtins.h"
@@ -102,8 +102,8 @@ TEST_F(MultibodyBuiltins, MeshUnitArgumentScalesLengths) {
 TEST_F(MultibodyBuiltins, MissingPartListsTheFoldersSearched) {
   try {
     call("mesh_volume", {text("NoSuchPart")});
-    FAIL() << "expected a ModelError";
-  } catch (const bondsim::dae::ModelError& e) {
+    FAIL() << "expected a SourceError";
+  } catch (const bondsim::SourceError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("model.bgm:3:7: error: found no mesh file for part \"NoSuchPart\""),
               std::string::npos)
@@ -119,8 +119,8 @@ TEST_F(MultibodyBuiltins, OpenMeshIsAModelErrorNamingTheFile) {
   bondsim::meshfile::write_binary_stl(dir_ / "parts" / "Open.stl", open, "Open");
   try {
     call("mesh_com", {text("Open")});
-    FAIL() << "expected a ModelError";
-  } catch (const bondsim::dae::ModelError& e) {
+    FAIL() << "expected a SourceError";
+  } catch (const bondsim::SourceError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("model.bgm:3:7: error: found part \"Open\" unusable in mesh_com"), std::string::npos)
         << what;
@@ -129,9 +129,9 @@ TEST_F(MultibodyBuiltins, OpenMeshIsAModelErrorNamingTheFile) {
 }
 
 TEST_F(MultibodyBuiltins, BadArgumentsAreModelErrors) {
-  EXPECT_THROW(call("mesh_volume", {number(3.0)}), bondsim::dae::ModelError);
-  EXPECT_THROW(call("mesh_inertia", {text("Box"), number(-1.0)}), bondsim::dae::ModelError);
-  EXPECT_THROW(call("mesh_com", {text("Box"), number(0.0)}), bondsim::dae::ModelError);
+  EXPECT_THROW(call("mesh_volume", {number(3.0)}), bondsim::SourceError);
+  EXPECT_THROW(call("mesh_inertia", {text("Box"), number(-1.0)}), bondsim::SourceError);
+  EXPECT_THROW(call("mesh_com", {text("Box"), number(0.0)}), bondsim::SourceError);
 }
 
 TEST_F(MultibodyBuiltins, PartsFolderFromEnvironment) {
@@ -175,8 +175,8 @@ TEST_F(MultibodyBuiltins, ModelErrorPointsAtTheCall) {
       "}\n";
   try {
     bondsim::graph::load_model_text(text, ctx_.model_file, {});
-    FAIL() << "expected a ModelError";
-  } catch (const bondsim::dae::ModelError& e) {
+    FAIL() << "expected a SourceError";
+  } catch (const bondsim::SourceError& e) {
     EXPECT_EQ(e.where().line, 2);
     EXPECT_EQ(e.where().column, 17);
     EXPECT_NE(std::string(e.what()).find("no mesh file for part \"Nope\""), std::string::npos) << e.what();

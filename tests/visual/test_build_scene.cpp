@@ -24,7 +24,7 @@ bv::Scene build(const std::string& text) {
 std::string error_of(const std::string& text) {
   try {
     build(text);
-  } catch (const bv::ScriptError& e) {
+  } catch (const bondsim::SourceError& e) {
     return e.what();
   }
   return "(no error)";
@@ -233,14 +233,14 @@ TEST(BuildSceneErrors, InvalidShapeGeometry) {
 }
 
 TEST(BuildSceneErrors, DamagedTable1FailsWithALocatedError) {
-  // Each one-character deletion of Table 1 either builds or is a ScriptError with a
+  // Each one-character deletion of Table 1 either builds or is a SourceError with a
   // location inside the text: the semantic checks never crash or throw anything else.
   const std::string text = bt::read_text(bt::paper_script("impact_pendulum_v1.scn"));
   int errors = 0;
   for (std::size_t i = 0; i < text.size(); ++i) {
     try {
       build(text.substr(0, i) + text.substr(i + 1));
-    } catch (const bv::ScriptError& e) {
+    } catch (const bondsim::SourceError& e) {
       ++errors;
       EXPECT_GE(e.where().line, 1) << i;
       EXPECT_GE(e.where().column, 1) << i;

@@ -15,7 +15,7 @@ std::vector<bv::Token> lex(const std::string& text) { return bv::tokenize(text, 
 std::string error_of(const std::string& text) {
   try {
     lex(text);
-  } catch (const bv::ScriptError& e) {
+  } catch (const bondsim::SourceError& e) {
     return e.what();
   }
   return "(no error)";

@@ -16,7 +16,7 @@ namespace {
 std::string error_of(const std::string& text) {
   try {
     bv::parse_script_text(text, "t.scn");
-  } catch (const bv::ScriptError& e) {
+  } catch (const bondsim::SourceError& e) {
     return e.what();
   }
   return "(no error)";
@@ -168,7 +168,7 @@ TEST(ParserErrors, ShapeOptions) {
 
 TEST(ParserErrors, DamagedPaperScriptsFailWithALocatedError) {
   // Every truncation and every one-character deletion of the paper's scripts either
-  // parses or is a ScriptError located inside the text: never another exception, never
+  // parses or is a SourceError located inside the text: never another exception, never
   // a crash (the sanitizer build runs this too).
   for (const char* name : {"impact_pendulum_v1.scn", "impact_pendulum_v2.scn", "abb_irb1600_12.scn"}) {
     const std::string text = bondsim::testing::read_text(bondsim::testing::paper_script(name));
@@ -177,7 +177,7 @@ TEST(ParserErrors, DamagedPaperScriptsFailWithALocatedError) {
     auto check = [&](const std::string& damaged, std::size_t at) {
       try {
         bv::parse_script_text(damaged, "t.scn");
-      } catch (const bv::ScriptError& e) {
+      } catch (const bondsim::SourceError& e) {
         EXPECT_GE(e.where().line, 1) << name << " @" << at;
         EXPECT_LE(e.where().line, lines) << name << " @" << at;
         EXPECT_GE(e.where().column, 1) << name << " @" << at;

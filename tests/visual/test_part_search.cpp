@@ -44,7 +44,7 @@ std::string error_of(const fs::path& script, const std::vector<fs::path>& dirs =
                      const std::string& env = "") {
   try {
     load(script, dirs, env);
-  } catch (const bv::ScriptError& e) {
+  } catch (const bondsim::SourceError& e) {
     return e.what();
   }
   return "(no error)";

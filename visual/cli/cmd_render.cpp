@@ -21,7 +21,7 @@
 #include "visual/render/sequence/frame_sequence.h"
 #include "visual/render/sequence/trajectory_csv.h"
 #include "visual/scene/kinematics.h"
-#include "visual/script/diagnostic.h"
+#include "diagnostics/source_error.h"
 
 namespace bondsim::visual::cli {
 namespace {
@@ -71,7 +71,7 @@ void render_frame_sequence(const Scene& scene, const RenderCommandOptions& o) {
     trajectory = load_trajectory_csv(o.trajectory, joint_types);
   } catch (const TrajectoryCsvError& e) {
     // Reported like a script error: the located line alone, exit status 1.
-    throw ScriptError(SourceLoc{e.file, static_cast<int>(e.line), static_cast<int>(e.column)}, e.message);
+    throw SourceError(SourceLoc{e.file, static_cast<int>(e.line), static_cast<int>(e.column)}, e.message);
   }
   if (!(o.fps > 0.0)) throw std::runtime_error("--fps: expected a positive number of frames per second");
   const std::size_t count = frame_count(std::max(trajectory.end_time(), 0.0), o.fps);

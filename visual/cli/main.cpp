@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "visual/cli/commands.h"
-#include "visual/script/diagnostic.h"
+#include "diagnostics/source_error.h"
 
 int main(int argc, char** argv) {
   namespace cli = bondsim::visual::cli;
@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;  // usage errors: 2, as most command-line tools do
-  } catch (const bondsim::visual::ScriptError& e) {
+  } catch (const bondsim::SourceError& e) {
     std::cerr << e.what() << '\n';
     return 1;
   } catch (const std::exception& e) {

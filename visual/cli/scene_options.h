@@ -20,7 +20,7 @@ struct SceneOptions {
 // Adds the positional SCRIPT and the repeatable --parts DIR.
 void add_scene_options(CLI::App& sub, SceneOptions& options);
 
-// Loads the script (throws ScriptError) and prints the scene's warnings on stderr.
+// Loads the script (throws SourceError) and prints the scene's warnings on stderr.
 Scene load_scene_or_throw(const SceneOptions& options);
 
 // Adds --pose v1,v2,... (script units: degrees for revolute joints, mm for prismatic).

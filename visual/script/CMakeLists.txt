@@ -1,7 +1,6 @@
 # script/: the paper's scene-script language.  Text -> tokens (lexer) -> syntax tree
 # (parser, ast.h) -> Scene (build_scene: names, bodies, shapes, parts).
 add_library(bondsim_visual_script
-  diagnostic.cpp
   keywords.cpp
   lexer.cpp
   token_cursor.cpp
@@ -12,5 +11,5 @@ add_library(bondsim_visual_script
   load_script.cpp
 )
 target_include_directories(bondsim_visual_script PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(bondsim_visual_script PUBLIC bondsim_visual_mesh Eigen3::Eigen)
+target_link_libraries(bondsim_visual_script PUBLIC bondsim_diagnostics bondsim_visual_mesh Eigen3::Eigen)
 bondsim_defaults(bondsim_visual_script)

@@ -10,7 +10,7 @@
 #include <variant>
 #include <vector>
 
-#include "visual/script/diagnostic.h"
+#include "diagnostics/source_error.h"
 #include "visual/scene/scene.h"
 
 namespace bondsim::visual::ast {

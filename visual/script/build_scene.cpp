@@ -21,10 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-std::string at(const SourceLoc& loc) {
-  return std::to_string(loc.line) + ":" + std::to_string(loc.column);
-}
-
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
@@ -122,11 +118,11 @@ class Builder {
 
   void declare(const std::string& name, const SourceLoc& loc, Item item) {
     if (name == scene_.system_name)
-      throw ScriptError(loc, "'" + name + "', the system's name, expected a name of its own for the " +
+      throw SourceError(loc, "'" + name + "', the system's name, expected a name of its own for the " +
                                  item.kind);
     if (const auto it = items_.find(name); it != items_.end())
-      throw ScriptError(loc, "second declaration of '" + name + "' (a " + it->second.kind +
-                                 " at " + at(it->second.loc) + "), expected a new name");
+      throw SourceError(loc, "second declaration of '" + name + "' (a " + it->second.kind +
+                                 " at " + format_line_column(it->second.loc) + "), expected a new name");
     item.loc = loc;
     items_.emplace(name, std::move(item));
   }
@@ -136,25 +132,25 @@ class Builder {
     if (ref.name == scene_.system_name) {
       const int k = ref.body_index.value_or(0);
       if (k > static_cast<int>(scene_.joints.size()))
-        throw ScriptError(ref.loc, "body '" + ref.text + "' beyond the joints, expected " + body_range());
+        throw SourceError(ref.loc, "body '" + ref.text + "' beyond the joints, expected " + body_range());
       return k;
     }
     if (!ref.body_index) {
       if (const auto it = items_.find(ref.name); it != items_.end())
-        throw ScriptError(ref.loc, "'" + ref.text + "', a " + it->second.kind + ", expected a body: " +
+        throw SourceError(ref.loc, "'" + ref.text + "', a " + it->second.kind + ", expected a body: " +
                                        body_range());
     }
-    throw ScriptError(ref.loc, "unknown body '" + ref.text + "', expected a body: " + body_range(),
+    throw SourceError(ref.loc, "unknown body '" + ref.text + "', expected a body: " + body_range(),
                       suggestion(ref.name, {scene_.system_name}));
   }
 
   // A name that must be a shape, part or set.
   Item& item(const ast::NameRef& ref) {
     if (ref.name == scene_.system_name)
-      throw ScriptError(ref.loc, "'" + ref.text + "', a body, expected a shape, part or set to add");
+      throw SourceError(ref.loc, "'" + ref.text + "', a body, expected a shape, part or set to add");
     const auto it = items_.find(ref.name);
     if (ref.body_index || it == items_.end())
-      throw ScriptError(ref.loc, "unknown name '" + ref.text +
+      throw SourceError(ref.loc, "unknown name '" + ref.text +
                                      "', expected a shape, part or set declared above",
                         ref.body_index ? std::vector<std::string>{} : suggestion(ref.name, known_names()));
     return it->second;
@@ -166,7 +162,7 @@ class Builder {
     try {
       it.meshes.push_back(std::visit([](const auto& shape) { return make(shape); }, s.shape));
     } catch (const std::invalid_argument& e) {
-      throw ScriptError(s.name_loc, std::string(e.what()) + " in " + it.kind + " '" + s.name +
+      throw SourceError(s.name_loc, std::string(e.what()) + " in " + it.kind + " '" + s.name +
                                         "', expected " +
                                         (it.kind == "prism" ? "a simple polygon (edges meeting only "
                                                               "at shared corners)"
@@ -204,7 +200,7 @@ class Builder {
         notes.push_back("searched " + folder.string() +
                         (fs::is_directory(folder, ec) ? "" : " (no such folder)"));
       }
-      throw ScriptError(p.name_loc, "part '" + p.name + "' not found, expected " + p.name +
+      throw SourceError(p.name_loc, "part '" + p.name + "' not found, expected " + p.name +
                                         ".stl (or " + p.name +
                                         ".EXT in another format assimp reads) in a folder of "
                                         "the part search path (--parts DIR, BONDSIM_PARTS)",
@@ -219,7 +215,7 @@ class Builder {
       std::string reason = e.what();
       const std::string prefix = e.path() + ": error: ";
       if (reason.rfind(prefix, 0) == 0) reason = reason.substr(prefix.size());
-      throw ScriptError(p.name_loc, "part '" + p.name + "' in " + file->string() + ": " + reason);
+      throw SourceError(p.name_loc, "part '" + p.name + "' in " + file->string() + ": " + reason);
     }
     scene_.parts.push_back({p.name, file->string(), p.scale, it.meshes.front().triangle_count()});
     declare(p.name, p.name_loc, std::move(it));
@@ -245,8 +241,8 @@ class Builder {
     }
     if (const auto it = items_.find(target.name); it != items_.end()) {
       if (it->second.kind != "set")
-        throw ScriptError(target.loc, "'" + target.text + "', a " + it->second.kind + " (at " +
-                                          at(it->second.loc) +
+        throw SourceError(target.loc, "'" + target.text + "', a " + it->second.kind + " (at " +
+                                          format_line_column(it->second.loc) +
                                           "), expected a set name (new, or a set to add to)");
       for (auto& m : meshes) it->second.meshes.push_back(std::move(m));
       return;
@@ -268,7 +264,7 @@ class Builder {
   void statement_(const ast::ProbeDecl& p) {
     for (const auto& q : scene_.probes)
       if (q.name == p.name)
-        throw ScriptError(p.name_loc, "second probe '" + p.name + "', expected a new probe name");
+        throw SourceError(p.name_loc, "second probe '" + p.name + "', expected a new probe name");
     Probe probe;
     probe.name = p.name;
     probe.body = body(p.body);

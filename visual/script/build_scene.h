@@ -13,7 +13,7 @@
 //  - "Render BODY color r g b" marks the body drawn in that colour (clamped to 0..1);
 //  - "Probe NAME BODY (T) refer BODY2" is the origin of T in BODY, reported in BODY2's
 //    frame (refer omitted: body 0, the model frame).
-// Errors are ScriptError at the name or keyword concerned.
+// Errors are SourceError at the name or keyword concerned.
 
 #include <filesystem>
 #include <optional>

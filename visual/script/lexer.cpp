@@ -108,14 +108,14 @@ std::vector<Token> tokenize(std::string_view text, const std::string& file) {
       t.kind = TokenKind::Number;
       t.text = std::string(c.slice(from));
       if (!parse_number(t.text, t.number))
-        throw ScriptError(t.loc, "bad number '" + t.text + "', expected a decimal number");
+        throw SourceError(t.loc, "bad number '" + t.text + "', expected a decimal number");
     } else if (ch == '+' || ch == '-' || ch == '.') {
-      throw ScriptError(t.loc, std::string("'") + ch + "' without digits, expected a number");
+      throw SourceError(t.loc, std::string("'") + ch + "' without digits, expected a number");
     } else {
       const auto code = static_cast<unsigned>(static_cast<unsigned char>(ch));
       std::string shown = code >= 0x20 && code < 0x7f ? std::string("'") + ch + "'"
                                                        : "byte " + std::to_string(code);
-      throw ScriptError(t.loc, "unexpected character " + shown +
+      throw SourceError(t.loc, "unexpected character " + shown +
                                    ", expected a name, a number, '(', ')', ';' or '!'");
     }
     tokens.push_back(std::move(t));

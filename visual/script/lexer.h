@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-#include "visual/script/diagnostic.h"
+#include "diagnostics/source_error.h"
 
 namespace bondsim::visual {
 
@@ -28,7 +28,7 @@ struct Token {
   SourceLoc loc;
 };
 
-// Throws ScriptError on an invalid character or a malformed number.
+// Throws SourceError on an invalid character or a malformed number.
 std::vector<Token> tokenize(std::string_view text, const std::string& file);
 
 // Parses a complete decimal floating-point literal with an optional sign, ignoring

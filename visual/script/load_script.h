@@ -8,7 +8,7 @@
 
 namespace bondsim::visual {
 
-// Throws ScriptError (an unreadable file is "FILE: error: ...").
+// Throws SourceError (an unreadable file is "FILE: error: ...").
 Scene load_scene(const std::filesystem::path& script_file, const BuildOptions& options = {});
 
 }  // namespace bondsim::visual

@@ -20,10 +20,10 @@ ast::Prism parse_prism(TokenCursor& in, const Token& key) {
       {"polygon", true, [&] {
          const auto values = in.value_list("polygon");
          if (values.size() % 2 != 0)
-           throw ScriptError(values.back().loc,
+           throw SourceError(values.back().loc,
                              "an x without its y, expected the polygon as pairs x y");
          if (values.size() < 6)
-           throw ScriptError(values.empty() ? key.loc : values.front().loc,
+           throw SourceError(values.empty() ? key.loc : values.front().loc,
                              std::to_string(values.size() / 2) +
                                  " polygon points, expected at least 3");
          for (std::size_t i = 0; i < values.size(); i += 2)
@@ -39,7 +39,7 @@ ast::Module parse_module(TokenCursor& in, const Token& key) {
   in.next();
   const auto values = in.value_list("vertices");
   if (values.size() % 3 != 0 || values.size() < 9)
-    throw ScriptError(values.empty() ? key.loc : values.back().loc,
+    throw SourceError(values.empty() ? key.loc : values.back().loc,
                       std::to_string(values.size()) +
                           " vertex coordinates, expected at least 3 vertices as x y z triples");
   for (std::size_t i = 0; i < values.size(); i += 3)
@@ -56,7 +56,7 @@ ast::Module parse_module(TokenCursor& in, const Token& key) {
     while (in.peek().kind == TokenKind::Number) face.push_back(in.integer(index_what, 0, last));
     if (in.peek().kind != TokenKind::RParen) in.fail(in.peek(), index_what + " or ')' in the face");
     if (face.size() < 3)
-      throw ScriptError(open.loc, "a face of " + std::to_string(face.size()) +
+      throw SourceError(open.loc, "a face of " + std::to_string(face.size()) +
                                       " vertices, expected at least 3");
     in.next();
     m.faces.push_back(std::move(face));

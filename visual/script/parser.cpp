@@ -33,7 +33,7 @@ class Parser {
       if (kw == "project" || kw == "robot") {
         if (have_system)
           in_.fail(t, "one Project or Robot statement per script (the first is at " +
-                   line_col(system_loc) + ")");
+                   format_line_column(system_loc) + ")");
         script.system = parse_system();
         have_system = true;
         system_loc = script.system.loc;
@@ -53,7 +53,7 @@ class Parser {
         if (kw == "render") script.statements.emplace_back(parse_render());
         if (kw == "probe") script.statements.emplace_back(parse_probe());
       } else {
-        throw ScriptError(t.loc, "unknown keyword '" + t.text + "', expected a statement: " +
+        throw SourceError(t.loc, "unknown keyword '" + t.text + "', expected a statement: " +
                                      statement_keyword_list());
       }
     }
@@ -81,7 +81,7 @@ class Parser {
       if (t.kind == TokenKind::End) break;
       if (t.kind != TokenKind::Word)
         in_.fail(t, "Joint, initial, maximum or ';' in the " + kw.text + " statement begun at " +
-                 line_col(kw.loc));
+                 format_line_column(kw.loc));
       const std::string word = to_lower(t.text);
       if (word == "joint") {
         sys.joints.push_back(parse_joint(static_cast<int>(sys.joints.size()) + 1));
@@ -89,32 +89,32 @@ class Parser {
         auto& list = word == "initial" ? sys.initial : sys.maximum;
         auto& where = word == "initial" ? initial_loc : maximum_loc;
         if (where.line > 0)
-          throw ScriptError(t.loc, "second '" + t.text + "' list, expected one (the first is at " +
-                                       line_col(where) + ")");
+          throw SourceError(t.loc, "second '" + t.text + "' list, expected one (the first is at " +
+                                       format_line_column(where) + ")");
         where = t.loc;
         in_.next();
         list = in_.value_list(t.text);
         if (list.empty())
-          throw ScriptError(where, "empty '" + t.text + "' list, expected one value per joint");
+          throw SourceError(where, "empty '" + t.text + "' list, expected one value per joint");
       } else if (is_statement_keyword(t.text)) {
         break;  // the joint list may end at the next statement (Table 2)
       } else {
         in_.fail(t, "Joint, initial, maximum or ';' in the " + kw.text + " statement begun at " +
-                 line_col(kw.loc));
+                 format_line_column(kw.loc));
       }
     }
     const std::size_t n = sys.joints.size();
     if (!sys.initial.empty() && sys.initial.size() != n)
-      throw ScriptError(initial_loc, std::to_string(sys.initial.size()) +
+      throw SourceError(initial_loc, std::to_string(sys.initial.size()) +
                                          " initial values, expected " + std::to_string(n) +
                                          " (one per joint)");
     if (!sys.maximum.empty() && sys.maximum.size() != n)
-      throw ScriptError(maximum_loc, std::to_string(sys.maximum.size()) +
+      throw SourceError(maximum_loc, std::to_string(sys.maximum.size()) +
                                          " maximum values, expected " + std::to_string(n) +
                                          " (one per joint)");
     for (const auto& m : sys.maximum)
       if (!(m.value > 0.0))
-        throw ScriptError(m.loc, "limit " + format_plain(m.value) +
+        throw SourceError(m.loc, "limit " + format_plain(m.value) +
                                      ", expected a positive limit (the joint moves within "
                                      "-limit..+limit)");
     return sys;
@@ -134,7 +134,7 @@ class Parser {
     const Token& num = in_.peek();
     const double k = in_.number("a joint number after 'Joint'");
     if (k != expected_index)
-      throw ScriptError(num.loc, "joint " + num.text + ", expected joint " +
+      throw SourceError(num.loc, "joint " + num.text + ", expected joint " +
                                      std::to_string(expected_index) +
                                      " (joints are numbered 1, 2, 3, ... in order)");
     j.index = expected_index;
@@ -202,7 +202,7 @@ class Parser {
     }
     if (in_.peek().kind != TokenKind::Semicolon)
       in_.fail(in_.peek(), std::string(r.color ? "';'" : "'color' or ';'") + " to end the " +
-                               key.text + " statement begun at " + line_col(key.loc));
+                               key.text + " statement begun at " + format_line_column(key.loc));
     in_.next();
     return r;
   }
@@ -221,7 +221,7 @@ class Parser {
     }
     if (in_.peek().kind != TokenKind::Semicolon)
       in_.fail(in_.peek(), std::string(p.refer ? "';'" : "'refer' or ';'") + " to end the " +
-                               key.text + " statement begun at " + line_col(key.loc));
+                               key.text + " statement begun at " + format_line_column(key.loc));
     in_.next();
     return p;
   }

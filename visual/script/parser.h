@@ -1,6 +1,6 @@
 #pragma once
 // Tokens -> syntax tree (ast.h).  The grammar is in docs/scene-language.md.  Errors
-// are ScriptError at the offending token: "FILE:LINE:COL: error: <found>, expected
+// are SourceError at the offending token: "FILE:LINE:COL: error: <found>, expected
 // <what>".
 
 #include <string>

@@ -7,10 +7,6 @@
 
 namespace bondsim::visual {
 
-std::string line_col(const SourceLoc& loc) {
-  return std::to_string(loc.line) + ":" + std::to_string(loc.column);
-}
-
 int axis_letter(std::string_view word) {
   if (word.size() != 1) return -1;
   const char c = word[0];
@@ -50,12 +46,12 @@ bool TokenCursor::at_word(std::string_view lower_keyword) const {
 }
 
 void TokenCursor::fail(const Token& found, const std::string& expected) const {
-  throw ScriptError(found.loc, describe(found) + ", expected " + expected);
+  throw SourceError(found.loc, describe(found) + ", expected " + expected);
 }
 
 void TokenCursor::expect_end(const std::string& what, const SourceLoc& begun) {
   if (peek().kind != TokenKind::Semicolon)
-    fail(peek(), "';' to end the " + what + " statement begun at " + line_col(begun));
+    fail(peek(), "';' to end the " + what + " statement begun at " + format_line_column(begun));
   next();
 }
 
@@ -87,9 +83,9 @@ std::string TokenCursor::declared_name(const std::string& what) {
   const Token& t = peek();
   if (t.kind != TokenKind::Word) fail(t, what);
   if (is_statement_keyword(t.text))
-    throw ScriptError(t.loc, "keyword '" + t.text + "', expected " + what);
+    throw SourceError(t.loc, "keyword '" + t.text + "', expected " + what);
   if (t.text.find('#') != std::string::npos)
-    throw ScriptError(t.loc, "'" + t.text + "', expected " + what +
+    throw SourceError(t.loc, "'" + t.text + "', expected " + what +
                                  " without '#' ('#k' names body k of the system)");
   return next().text;
 }
@@ -98,7 +94,7 @@ ast::NameRef TokenCursor::name_ref(const std::string& what) {
   const Token& t = peek();
   if (t.kind != TokenKind::Word) fail(t, what);
   if (is_statement_keyword(t.text))
-    throw ScriptError(t.loc, "keyword '" + t.text + "', expected " + what);
+    throw SourceError(t.loc, "keyword '" + t.text + "', expected " + what);
   next();
   ast::NameRef ref;
   ref.text = t.text;
@@ -110,7 +106,7 @@ ast::NameRef TokenCursor::name_ref(const std::string& what) {
     const bool digits = !index.empty() && index.size() <= 6 &&
                         index.find_first_not_of("0123456789") == std::string::npos;
     if (!digits)
-      throw ScriptError(t.loc, "bad body index '" + index + "' in '" + t.text +
+      throw SourceError(t.loc, "bad body index '" + index + "' in '" + t.text +
                                    "', expected a whole number after '#'");
     ref.body_index = std::stoi(index);
   }
@@ -123,7 +119,7 @@ ast::Transform TokenCursor::transform() {
   ast::Transform tr;
   tr.loc = open.loc;
   const std::string close = "'shift', 'euler' or ')' to close the transform opened at " +
-                            line_col(open.loc);
+                            format_line_column(open.loc);
   for (;;) {
     const Token& t = peek();
     if (t.kind == TokenKind::RParen) {
@@ -161,11 +157,11 @@ void TokenCursor::shift_values(Eigen::Vector3d& values) {
     if (t.text.size() == 1) {
       v = number("a distance (mm) after '" + t.text + "'");
     } else if (!parse_number(std::string_view(t.text).substr(1), v)) {
-      throw ScriptError(t.loc, "bad number '" + t.text.substr(1) + "' in '" + t.text +
+      throw SourceError(t.loc, "bad number '" + t.text.substr(1) + "' in '" + t.text +
                                    "', expected an axis letter and a decimal number");
     }
     if (seen[static_cast<std::size_t>(axis)])
-      throw ScriptError(t.loc, "axis '" + t.text.substr(0, 1) +
+      throw SourceError(t.loc, "axis '" + t.text.substr(0, 1) +
                                    "' given twice in one shift, expected each of x, y, z "
                                    "at most once");
     seen[static_cast<std::size_t>(axis)] = true;
@@ -208,9 +204,9 @@ void TokenCursor::options(std::vector<Option>& opts, const std::string& what,
       for (auto& o : opts)
         if (to_lower(t.text) == o.key) hit = &o;
     if (!hit)
-      fail(t, keys + " or ';' to end the " + what + " statement begun at " + line_col(begun));
+      fail(t, keys + " or ';' to end the " + what + " statement begun at " + format_line_column(begun));
     if (hit->seen)
-      throw ScriptError(t.loc, "'" + t.text + "' given twice, expected each of " + keys +
+      throw SourceError(t.loc, "'" + t.text + "' given twice, expected each of " + keys +
                                    " at most once");
     next();
     hit->read();
@@ -219,7 +215,7 @@ void TokenCursor::options(std::vector<Option>& opts, const std::string& what,
   for (const auto& o : opts)
     if (o.required && !o.seen)
       fail(peek(), std::string("'") + o.key + "' before the end of the " + what +
-                       " statement begun at " + line_col(begun));
+                       " statement begun at " + format_line_column(begun));
 }
 
 }  // namespace bondsim::visual

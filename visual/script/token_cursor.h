@@ -2,7 +2,7 @@
 // The parser's view of the token list: reading tokens in order, and the pieces every
 // statement is made of (numbers with their allowed range, names, body references,
 // transforms, value lists, keyword options).  Each reader either returns what it read
-// or throws ScriptError at the offending token: "<found>, expected <what>".
+// or throws SourceError at the offending token: "<found>, expected <what>".
 
 #include <Eigen/Core>
 #include <functional>
@@ -14,9 +14,6 @@
 #include "visual/script/lexer.h"
 
 namespace bondsim::visual {
-
-// "3:5", for messages that point back at where something began.
-std::string line_col(const SourceLoc& loc);
 
 // 0, 1, 2 for a lone axis letter x, y, z (either case), -1 otherwise.
 int axis_letter(std::string_view word);
