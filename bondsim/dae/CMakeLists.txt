@@ -9,6 +9,11 @@ add_library(bondsim_dae
   matching.cpp
   structure.cpp
   pantelides.cpp
+  analysis_aliases.cpp
+  analysis_structure.cpp
+  analysis_explicit.cpp
+  analysis_index.cpp
+  analysis_slots.cpp
   analysis.cpp
   tape.cpp
   compiled.cpp

@@ -145,6 +145,8 @@ struct Ref {
   std::string text;                  // as written
 };
 
+class FunctionCall;  // functions.cpp: one call of a language function
+
 class Elaborator {
  public:
   Elaborator(const lang::Program& prog, const std::filesystem::path& model_file,
@@ -237,6 +239,7 @@ class Elaborator {
   void check_vector_arg(const RawNode& n, const std::string& name, const Value& v, int dim);
 
   friend class ConstGuard;
+  friend class FunctionCall;
 
   const lang::Program& prog_;
   std::filesystem::path model_file_;

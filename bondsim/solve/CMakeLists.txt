@@ -5,6 +5,7 @@ add_library(bondsim_solve
   step_polynomial.cpp
   serial_kernels.cpp
   ida_integrator.cpp
+  output_clock.cpp
   simulator.cpp
 )
 target_include_directories(bondsim_solve PUBLIC ${PROJECT_SOURCE_DIR})

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "bondsim/solve/ida_integrator.h"
+#include "bondsim/solve/output_clock.h"
 #include "bondsim/solve/projection.h"
 #include "bondsim/solve/step_polynomial.h"
 
@@ -251,36 +252,21 @@ struct Simulator::Impl {
       if (exchange && do_exchange(t0, y(), yp())) restart(t0, tout1, false, {});
       emit(t0, y(), yp());
 
-      // Output times t0 + k dt (computed, not accumulated), and t_end itself.
-      const double ex_dt = exchange && exchange->interval() > 0 ? exchange->interval() : 0.0;
-      const double inf = std::numeric_limits<double>::infinity();
-      std::size_t k = 1, kx = 1;
-      bool outputs_done = opt.t_end <= t0;
-      const double eps = 1e-9 * dt;
-      auto next_output = [&] {
-        if (outputs_done) return inf;
-        const double tk = t0 + static_cast<double>(k) * dt;
-        return tk > opt.t_end - eps ? opt.t_end : tk;
-      };
-      // Without an exchange interval of its own, the exchange goes with every output.
-      auto next_exchange = [&] {
-        if (!exchange) return inf;
-        return ex_dt > 0 ? t0 + static_cast<double>(kx) * ex_dt : next_output();
-      };
+      OutputClock clock(t0, opt.t_end, dt, exchange != nullptr,
+                        exchange && exchange->interval() > 0 ? exchange->interval() : 0.0);
       int events_here = 0;
-      double last_event_t = -inf;
+      double last_event_t = -std::numeric_limits<double>::infinity();
       bool interrupted = false;
-      while (!outputs_done) {
+      while (!clock.outputs_done()) {
         if (!ida) {  // nothing to integrate: outputs of t and inputs only
-          const double te = std::min(next_output(), next_exchange());
-          if (te == next_exchange()) {
+          const double te = std::min(clock.next_output(), clock.next_exchange());
+          if (te == clock.next_exchange()) {
             do_exchange(te, y(), yp());  // new inputs are read by the next row as they are
-            ++kx;
+            clock.exchange_done();
           }
-          if (te == next_output()) {
+          if (te == clock.next_output()) {
             emit(te, y(), yp());
-            ++k;
-            outputs_done = te >= opt.t_end;
+            clock.output_done();
           }
           t = te;
           continue;
@@ -290,14 +276,12 @@ struct Simulator::Impl {
         // interpolated inside the step, like a row); nor past the next row when rows are
         // to be converged steps (stop_at_outputs).
         const bool stop_at_exchange = exchange && exchange->affects_solution();
-        double t_stop = stop_at_exchange ? std::min(opt.t_end, next_exchange()) : opt.t_end;
-        if (opt.stop_at_outputs) t_stop = std::min(t_stop, next_output());
+        double t_stop = stop_at_exchange ? std::min(opt.t_end, clock.next_exchange()) : opt.t_end;
+        if (opt.stop_at_outputs) t_stop = std::min(t_stop, clock.next_output());
         ida->set_stop_time(t_stop);
         double tret = t_stop;
-        // tout only sets IDA's first step size: the next row's time, not the end (and not
-        // the current time, when a restart fell on a row's time).
-        double tout = std::min(next_output(), t_stop);
-        if (!(tout > t + 1e-6 * dt)) tout = t_stop;
+        // tout only sets IDA's first step size: the next row's time, not the end.
+        const double tout = clock.first_step_target(t, t_stop);
         const int flag = ida->step(tout, tret);
         // (Before the flag: a stop makes the step fail.)
         if ((interrupted = stop_requested())) break;
@@ -306,43 +290,40 @@ struct Simulator::Impl {
         measure_drift(tret);
         const bool root = flag == IDA_ROOT_RETURN;
         const double limit = flag == IDA_TSTOP_RETURN ? t_stop : tret;
-        const double fuzz = 64 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::fabs(limit));
-        // Rows and exchanges inside the step, in time order: before a root only those
-        // strictly before it (the ones at the root show the state after the event).
+        // Rows and exchanges inside the step, in time order.
         bool restarted = false;
         for (;;) {
-          const double to = next_output(), tx = next_exchange();
+          const double to = clock.next_output(), tx = clock.next_exchange();
           const double te = std::min(to, tx);
-          if (root ? !(te < limit - fuzz) : !(te <= limit + fuzz)) break;
+          if (!OutputClock::inside_step(te, limit, root)) break;
           bool changed = false;
           if (te == tx) {
             interpolate_for(model.sends(), te);
             changed = do_exchange(te, ybuf.data(), ypbuf.data());
-            ++kx;
+            clock.exchange_done();
           }
           if (te == to) {
             emit_interpolated(te);
-            ++k;
-            outputs_done = te >= opt.t_end;
+            clock.output_done();
           }
           t = te;
           if (stop_requested()) break;
-          if (changed && !outputs_done) {
+          if (changed && !clock.outputs_done()) {
             poly.eval_all(te, y(), yp());
             ida->add_counters(stats);
-            restart(te, next_output(), false, {});
+            restart(te, clock.next_output(), false, {});
             restarted = true;
             break;
           }
         }
         if ((interrupted = stop_requested())) break;
-        if (restarted || outputs_done || !root) continue;
+        if (restarted || clock.outputs_done() || !root) continue;
         t = tret;
         events_here = (t - last_event_t <= 1e-12 * (1.0 + std::fabs(t))) ? events_here + 1 : 0;
         last_event_t = t;
         if (events_here > 100)
           throw RunFailure{"events chatter at t = " + fmt(t) + " s (over 100 at one instant)"};
-        handle_roots(t, next_output());
+        handle_roots(t, clock.next_output());
       }
       if (interrupted) {
         out.end = RunEnd::Interrupted;

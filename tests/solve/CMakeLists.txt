@@ -5,6 +5,7 @@ add_executable(test_solve
   test_events.cpp
   test_exchange.cpp
   test_serial_kernels.cpp
+  test_output_clock.cpp
 )
 target_link_libraries(test_solve PRIVATE bondsim_solve GTest::gtest_main)
 bondsim_defaults(test_solve)
