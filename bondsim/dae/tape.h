@@ -30,6 +30,8 @@ struct EvalPoint {
 
 using ModeMap = std::unordered_map<ExprId, std::uint32_t>;
 
+class TapeWorkspace;
+
 class Tape {
  public:
   enum class Code : std::uint8_t {
@@ -46,10 +48,7 @@ class Tape {
   Tape() = default;
   Tape(const ExprPool& pool, std::span<const ExprId> roots, const ModeMap& modes = {});
 
-  // A slot array with the constants in place; one per concurrent evaluation.
-  std::vector<double> workspace() const { return constants_; }
-  void run(const EvalPoint& at, double* slots) const;
-
+  // Evaluated through a TapeWorkspace (below), which owns the slots of one evaluator.
   // Slot of each root, in the order given to the constructor.
   const std::vector<std::uint32_t>& root_slots() const { return roots_; }
   std::size_t instructions() const { return code_.size(); }
@@ -59,8 +58,14 @@ class Tape {
   // leaves), sorted: the solver interpolates only these for output rows.
   const std::vector<std::uint32_t>& var_reads() const { return var_reads_; }
   const std::vector<std::uint32_t>& der_reads() const { return der_reads_; }
+  // The slot values before a run: the constants, zeros elsewhere.
+  const std::vector<double>& initial_slots() const { return constants_; }
 
  private:
+  friend class TapeWorkspace;
+  // Evaluates every instruction into `slots`, which hold the constants in place.
+  void run(const EvalPoint& at, double* slots) const;
+
   struct Block {
     Code code;
     std::uint32_t begin, end;  // range in code_
@@ -70,6 +75,25 @@ class Tape {
   std::vector<double> constants_;  // initial slot values: constants, zeros elsewhere
   std::vector<std::uint32_t> roots_;
   std::vector<std::uint32_t> var_reads_, der_reads_;
+};
+
+// The slots one evaluation of a tape writes, for one evaluator (the residual, the
+// Jacobian, the outputs, ... each have their own, so none overwrites another's values).
+// It refers to its tape, which must outlive it (the CompiledDae's tapes outlive a run).
+class TapeWorkspace {
+ public:
+  explicit TapeWorkspace(const Tape& tape) : tape_(&tape), slots_(tape.initial_slots()) {}
+
+  void run(const EvalPoint& at) { tape_->run(at, slots_.data()); }
+  // The i-th root's value after run() (roots in the order given to the Tape).
+  double root(std::size_t i) const { return slots_[tape_->root_slots()[i]]; }
+  std::size_t roots() const { return tape_->root_slots().size(); }
+  // Any slot's value after run() (a Jacobian entry names the slot of its partial).
+  double operator[](std::uint32_t slot) const { return slots_[slot]; }
+
+ private:
+  const Tape* tape_;
+  std::vector<double> slots_;
 };
 
 }  // namespace bondsim::dae

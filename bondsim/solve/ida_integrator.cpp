@@ -48,15 +48,24 @@ void check(int flag, const char* what) {
 
 }  // namespace
 
-IdaIntegrator::IdaIntegrator(const dae::CompiledDae& model, const SolverOptions& options,
-                             const std::vector<double>& inputs, const std::vector<double>& modes)
+// Gives the callbacks the held signals for one call, and takes them away after it.
+class IdaIntegrator::Holding {
+ public:
+  Holding(IdaIntegrator& ida, const HeldSignals& held) : ida_(ida) { ida_.held_ = held; }
+  ~Holding() { ida_.held_ = {}; }
+  Holding(const Holding&) = delete;
+  Holding& operator=(const Holding&) = delete;
+
+ private:
+  IdaIntegrator& ida_;
+};
+
+IdaIntegrator::IdaIntegrator(const dae::CompiledDae& model, const SolverOptions& options)
     : model_(model),
       options_(options),
-      inputs_(inputs),
-      modes_(modes),
-      rws_(model.residual().workspace()),
-      jws_(model.jacobian().workspace()),
-      gws_(model.roots().workspace()),
+      residual_workspace_(model.residual()),
+      jacobian_workspace_(model.jacobian()),
+      root_workspace_(model.roots()),
       ctx_(make_context()) {
   const auto n = static_cast<sunindextype>(model.size());
   y_.reset(N_VNew_Serial(n, ctx_.get()));
@@ -108,7 +117,8 @@ bool IdaIntegrator::stop_requested() const {
   return options_.stop_request && options_.stop_request->load(std::memory_order_relaxed) != 0;
 }
 
-bool IdaIntegrator::restart(double t, double tout1) {
+bool IdaIntegrator::restart(double t, double tout1, const HeldSignals& held) {
+  const Holding holding(*this, held);
   void* mem = mem_.get();
   last_error_.clear();
   if (!initialised_) {
@@ -155,11 +165,13 @@ bool IdaIntegrator::restart(double t, double tout1) {
   return true;
 }
 
-int IdaIntegrator::advance(double tout, double& tret) {
+int IdaIntegrator::advance(double tout, double& tret, const HeldSignals& held) {
+  const Holding holding(*this, held);
   return IDASolve(mem_.get(), tout, &tret, y_.get(), yp_.get(), IDA_NORMAL);
 }
 
-int IdaIntegrator::step(double tout, double& tret) {
+int IdaIntegrator::step(double tout, double& tret, const HeldSignals& held) {
+  const Holding holding(*this, held);
   return IDASolve(mem_.get(), tout, &tret, y_.get(), yp_.get(), IDA_ONE_STEP);
 }
 
@@ -236,23 +248,22 @@ int IdaIntegrator::newton_converged(int iteration, double correction_norm, doubl
 
 int IdaIntegrator::residual(double t, const double* y, const double* yp, double* r) {
   if (stop_requested()) return -1;
-  model_.residual().run({t, y, yp, inputs_.data(), modes_.data()}, rws_.data());
-  const auto& slots = model_.residual().root_slots();
+  residual_workspace_.run(at(t, y, yp));
   bool finite = true;
-  for (std::size_t i = 0; i < slots.size(); ++i) {
-    r[i] = rws_[slots[i]];
+  for (std::size_t i = 0; i < residual_workspace_.roots(); ++i) {
+    r[i] = residual_workspace_.root(i);
     finite = finite && std::isfinite(r[i]);
   }
   return finite ? 0 : 1;  // 1: recoverable, IDA retries with a smaller step
 }
 
 int IdaIntegrator::jacobian(double t, double cj, const double* y, const double* yp, SUNMatrix J) {
-  model_.jacobian().run({t, y, yp, inputs_.data(), modes_.data()}, jws_.data());
+  jacobian_workspace_.run(at(t, y, yp));
   const auto& entries = model_.jacobian_entries();
   auto value = [&](const dae::JacobianEntry& e) {
     double v = 0.0;
-    if (e.dy != dae::JacobianEntry::kZero) v += jws_[e.dy];
-    if (e.dyp != dae::JacobianEntry::kZero) v += cj * jws_[e.dyp];
+    if (e.dy != dae::JacobianEntry::kZero) v += jacobian_workspace_[e.dy];
+    if (e.dyp != dae::JacobianEntry::kZero) v += cj * jacobian_workspace_[e.dyp];
     return v;
   };
   if (sparse_) {
@@ -274,9 +285,8 @@ int IdaIntegrator::jacobian(double t, double cj, const double* y, const double* 
 }
 
 int IdaIntegrator::root_functions(double t, const double* y, const double* yp, double* g) {
-  model_.roots().run({t, y, yp, inputs_.data(), modes_.data()}, gws_.data());
-  const auto& slots = model_.roots().root_slots();
-  for (std::size_t i = 0; i < slots.size(); ++i) g[i] = gws_[slots[i]];
+  root_workspace_.run(at(t, y, yp));
+  for (std::size_t i = 0; i < root_workspace_.roots(); ++i) g[i] = root_workspace_.root(i);
   return 0;
 }
 

@@ -2,9 +2,9 @@
 // IDA on a CompiledDae: residual, analytic Jacobian (dense LU or KLU) and root
 // functions as callbacks; (re)initialisation with consistent initial conditions
 // (IDACalcIC for the algebraic unknowns and the derivatives); counters summed over
-// restarts.  The event modes and the inputs live outside: the callbacks read them
-// through the pointers given to the constructor, and the run loop changes them only
-// between IDASolve calls, followed by a restart.
+// restarts.  The event modes and the inputs belong to the run loop, which changes them
+// only between calls (followed by a restart): every call that evaluates the model is
+// given them, and the callbacks read them only during that call.
 
 #include <string>
 #include <vector>
@@ -17,10 +17,16 @@
 
 namespace bondsim::solve {
 
+// What the equations read besides t, y and y': the inputs and the event modes, both
+// constant over a call.
+struct HeldSignals {
+  const double* inputs = nullptr;
+  const double* modes = nullptr;
+};
+
 class IdaIntegrator {
  public:
-  IdaIntegrator(const dae::CompiledDae& model, const SolverOptions& options,
-                const std::vector<double>& inputs, const std::vector<double>& modes);
+  IdaIntegrator(const dae::CompiledDae& model, const SolverOptions& options);
   IdaIntegrator(const IdaIntegrator&) = delete;
   IdaIntegrator& operator=(const IdaIntegrator&) = delete;
 
@@ -30,13 +36,13 @@ class IdaIntegrator {
   // (Re)starts at t from y, yp (y's differential part is kept, the rest is computed).
   // tout1 is the next time the caller wants: it only sets the scale of IC's step.
   // Returns false with last_error() on failure.
-  bool restart(double t, double tout1);
+  bool restart(double t, double tout1, const HeldSignals& held);
 
   // IDASolve(..., IDA_NORMAL): y, yp at tret (= tout, or a root before it).
-  int advance(double tout, double& tret);
+  int advance(double tout, double& tret, const HeldSignals& held);
   // One internal step (IDA_ONE_STEP), never past the stop time; y, yp at tret (the
   // step's end, the stop time, or a root inside the step).
-  int step(double tout, double& tret);
+  int step(double tout, double& tret, const HeldSignals& held);
   void set_stop_time(double t);
   // The interpolating polynomial of the step just taken.
   void load_polynomial(StepPolynomial& p);
@@ -59,12 +65,16 @@ class IdaIntegrator {
     long steps = 0, res = 0, jac = 0, setups = 0, nni = 0, ncf = 0, etf = 0, ge = 0;
   };
   Counters read_counters() const;
+  // The point the callbacks evaluate at: held_ is set for the duration of a call.
+  dae::EvalPoint at(double t, const double* y, const double* yp) const {
+    return {t, y, yp, held_.inputs, held_.modes};
+  }
+  class Holding;
 
   const dae::CompiledDae& model_;
-  const SolverOptions& options_;
-  const std::vector<double>& inputs_;
-  const std::vector<double>& modes_;
-  std::vector<double> rws_, jws_, gws_;
+  const SolverOptions options_;
+  HeldSignals held_;
+  dae::TapeWorkspace residual_workspace_, jacobian_workspace_, root_workspace_;
   ContextHandle ctx_;
   VectorHandle y_, yp_, id_, dky_;
   MatrixHandle A_;

@@ -9,8 +9,8 @@ ConstraintProjection::ConstraintProjection(const dae::CompiledDae& model)
     : model_(model),
       m_(model.dae().constraints.size()),
       ns_(model.states().size()),
-      cws_(model.constraints().workspace()),
-      jws_(model.constraint_jacobian().workspace()) {}
+      constraint_workspace_(model.constraints()),
+      jacobian_workspace_(model.constraint_jacobian()) {}
 
 ProjectionResult ConstraintProjection::measure(double t, const double* y, const double* yp,
                                                const double* inputs, const double* modes) {
@@ -19,10 +19,9 @@ ProjectionResult ConstraintProjection::measure(double t, const double* y, const 
     r.converged = true;
     return r;
   }
-  model_.constraints().run({t, y, yp, inputs, modes}, cws_.data());
-  const auto& slots = model_.constraints().root_slots();
+  constraint_workspace_.run({t, y, yp, inputs, modes});
   for (std::size_t i = 0; i < m_; ++i) {
-    const double c = std::fabs(cws_[slots[i]]);
+    const double c = std::fabs(constraint_workspace_.root(i));
     if (!(c <= r.residual)) {  // also catches NaN
       r.residual = c;
       r.worst = i;
@@ -38,7 +37,6 @@ ProjectionResult ConstraintProjection::project(double t, double* y, const double
   ProjectionResult r = measure(t, y, yp, inputs, modes);
   if (m_ == 0) return r;
   const auto& states = model_.states();
-  const auto& slots = model_.constraints().root_slots();
   Eigen::VectorXd s(static_cast<Eigen::Index>(ns_)), dinv(static_cast<Eigen::Index>(ns_));
   for (std::size_t k = 0; k < ns_; ++k) {
     s(static_cast<Eigen::Index>(k)) = target[k];
@@ -51,18 +49,18 @@ ProjectionResult ConstraintProjection::project(double t, double* y, const double
   int iterations = 0;
   for (; iterations < kMaxIterations && !(r.residual <= tol); ++iterations) {
     // A = J D^-1,  b = J (x - s) - C(x);  new x = s + D^-1 A^+ b.
-    model_.constraint_jacobian().run({t, y, yp, inputs, modes}, jws_.data());
+    jacobian_workspace_.run({t, y, yp, inputs, modes});
     A.setZero();
     for (const dae::ConstraintEntry& e : model_.constraint_entries()) {
       const auto col = static_cast<Eigen::Index>(e.col);
-      A(static_cast<Eigen::Index>(e.row), col) = jws_[e.slot] * dinv(col);
+      A(static_cast<Eigen::Index>(e.row), col) = jacobian_workspace_[e.slot] * dinv(col);
     }
     for (std::size_t k = 0; k < ns_; ++k) {
       const auto ki = static_cast<Eigen::Index>(k);
       dx(ki) = dinv(ki) == 0.0 ? 0.0 : (y[states[k]] - s(ki)) / dinv(ki);
     }
     b = A * dx;
-    for (std::size_t i = 0; i < m_; ++i) b(static_cast<Eigen::Index>(i)) -= cws_[slots[i]];
+    for (std::size_t i = 0; i < m_; ++i) b(static_cast<Eigen::Index>(i)) -= constraint_workspace_.root(i);
     const Eigen::VectorXd z = A.completeOrthogonalDecomposition().solve(b);
     for (std::size_t k = 0; k < ns_; ++k) {
       const auto ki = static_cast<Eigen::Index>(k);

@@ -42,7 +42,7 @@ class ConstraintProjection {
  private:
   const dae::CompiledDae& model_;
   std::size_t m_ = 0, ns_ = 0;
-  std::vector<double> cws_, jws_;
+  dae::TapeWorkspace constraint_workspace_, jacobian_workspace_;
 };
 
 }  // namespace bondsim::solve

@@ -39,7 +39,7 @@ struct Simulator::Impl {
   std::vector<double> inputs, modes;
   std::unique_ptr<IdaIntegrator> ida;
   ConstraintProjection projection;
-  std::vector<double> ows, sws, tws;  // output, send, truth workspaces
+  dae::TapeWorkspace output_workspace, send_workspace, truth_workspace;
   std::vector<double> outputs, sends;
   std::vector<double> y_plain, yp_plain;  // n == 0 or before IDA exists
   StepPolynomial poly;                    // the last step's interpolant
@@ -50,9 +50,9 @@ struct Simulator::Impl {
       : model(m),
         opt(std::move(o)),
         projection(m),
-        ows(m.outputs().workspace()),
-        sws(m.sends().workspace()),
-        tws(m.truth().workspace()),
+        output_workspace(m.outputs()),
+        send_workspace(m.sends()),
+        truth_workspace(m.truth()),
         outputs(m.dae().outputs.size()),
         sends(m.sends().root_slots().size()) {
     for (const auto& in : m.dae().inputs) inputs.push_back(in.initial);
@@ -61,7 +61,7 @@ struct Simulator::Impl {
     yp_plain.assign(m.size(), 0.0);
     ybuf.assign(m.size(), 0.0);
     ypbuf.assign(m.size(), 0.0);
-    if (m.size() > 0) ida = std::make_unique<IdaIntegrator>(m, opt, inputs, modes);
+    if (m.size() > 0) ida = std::make_unique<IdaIntegrator>(m, opt);
     stats.unknowns = m.size();
     stats.jacobian_nonzeros = m.jacobian_entries().size();
     stats.relations = m.relations().size();
@@ -77,12 +77,13 @@ struct Simulator::Impl {
   }
 
   dae::EvalPoint at(double t) { return {t, y(), yp(), inputs.data(), modes.data()}; }
+  HeldSignals held() const { return {inputs.data(), modes.data()}; }
 
   // Truth value of every relation, computed (not held) at the current point.
   std::vector<double> truth(double t) {
-    model.truth().run(at(t), tws.data());
+    truth_workspace.run(at(t));
     std::vector<double> v;
-    for (std::uint32_t s : model.truth().root_slots()) v.push_back(tws[s]);
+    for (std::size_t k = 0; k < truth_workspace.roots(); ++k) v.push_back(truth_workspace.root(k));
     return v;
   }
 
@@ -147,7 +148,7 @@ struct Simulator::Impl {
       if (ida) {
         // IDACalcIC only takes the scale of its trial step from tout1; it must not be t.
         if (!(tout1 - t > 1e-3 * opt.output_interval)) tout1 = t + opt.output_interval;
-        if (ida->restart(t, tout1))
+        if (ida->restart(t, tout1, held()))
           ++stats.restarts;
         else
           throw RunFailure{"no consistent initial values at t = " + fmt(t) + " s: " +
@@ -169,9 +170,8 @@ struct Simulator::Impl {
   // An output row from given unknowns (the consistent ones after a restart, or values
   // interpolated from the step polynomial).
   void emit(double t, const double* yy, const double* yyp) {
-    model.outputs().run({t, yy, yyp, inputs.data(), modes.data()}, ows.data());
-    const auto& slots = model.outputs().root_slots();
-    for (std::size_t i = 0; i < slots.size(); ++i) outputs[i] = ows[slots[i]];
+    output_workspace.run({t, yy, yyp, inputs.data(), modes.data()});
+    for (std::size_t i = 0; i < output_workspace.roots(); ++i) outputs[i] = output_workspace.root(i);
     Sample s;
     s.t = t;
     s.outputs = outputs;
@@ -207,9 +207,8 @@ struct Simulator::Impl {
 
   // Returns true if the inputs changed.
   bool do_exchange(double t, const double* yy, const double* yyp) {
-    model.sends().run({t, yy, yyp, inputs.data(), modes.data()}, sws.data());
-    const auto& slots = model.sends().root_slots();
-    for (std::size_t i = 0; i < slots.size(); ++i) sends[i] = sws[slots[i]];
+    send_workspace.run({t, yy, yyp, inputs.data(), modes.data()});
+    for (std::size_t i = 0; i < send_workspace.roots(); ++i) sends[i] = send_workspace.root(i);
     return exchange->exchange(t, sends, inputs);
   }
 
@@ -282,7 +281,7 @@ struct Simulator::Impl {
         double tret = t_stop;
         // tout only sets IDA's first step size: the next row's time, not the end.
         const double tout = clock.first_step_target(t, t_stop);
-        const int flag = ida->step(tout, tret);
+        const int flag = ida->step(tout, tret, held());
         // (Before the flag: a stop makes the step fail.)
         if ((interrupted = stop_requested())) break;
         if (flag < 0) throw RunFailure{"IDA failed at t = " + fmt(tret) + " s: " + ida->last_error()};

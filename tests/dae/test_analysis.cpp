@@ -58,17 +58,15 @@ TEST(Analysis, MassSpringDamperBondGraphShrinksToItsTwoStates) {
   y[slot("C.q")] = 0.1;
   yp[slot("I.p")] = 1.04;
   yp[slot("C.q")] = 0.2;
-  std::vector<double> rws = m.residual().workspace();
-  m.residual().run({0.0, y.data(), yp.data(), nullptr, nullptr}, rws.data());
-  for (std::size_t i = 0; i < 2; ++i)
-    EXPECT_NEAR(rws[m.residual().root_slots()[i]], 0.0, 1e-15) << d.equations[i].origin;
-  std::vector<double> ows = m.outputs().workspace();
-  m.outputs().run({0.0, y.data(), yp.data(), nullptr, nullptr}, ows.data());
-  const auto& o = m.outputs().root_slots();
-  EXPECT_DOUBLE_EQ(ows[o[0]], 0.1);
-  EXPECT_DOUBLE_EQ(ows[o[1]], 0.2);
-  EXPECT_DOUBLE_EQ(ows[o[2]], 0.4);
-  EXPECT_DOUBLE_EQ(ows[o[3]], 1.04 / 2.0);
+  TapeWorkspace residual(m.residual());
+  residual.run({0.0, y.data(), yp.data(), nullptr, nullptr});
+  for (std::size_t i = 0; i < 2; ++i) EXPECT_NEAR(residual.root(i), 0.0, 1e-15) << d.equations[i].origin;
+  TapeWorkspace outputs(m.outputs());
+  outputs.run({0.0, y.data(), yp.data(), nullptr, nullptr});
+  EXPECT_DOUBLE_EQ(outputs.root(0), 0.1);
+  EXPECT_DOUBLE_EQ(outputs.root(1), 0.2);
+  EXPECT_DOUBLE_EQ(outputs.root(2), 0.4);
+  EXPECT_DOUBLE_EQ(outputs.root(3), 1.04 / 2.0);
 }
 
 TEST(Analysis, OutputOfADerivativeTheSystemDoesNotHaveIsAModelError) {

@@ -38,7 +38,7 @@ TEST(Jacobian, MatchesCentralDifferencesOfTheResidualAtRandomPoints) {
   const CompiledDae m(analyse(nonlinear_dae()));
   const std::size_t n = m.size();
   ASSERT_EQ(n, 5u);
-  std::vector<double> rws = m.residual().workspace(), jws = m.jacobian().workspace();
+  TapeWorkspace residual_ws(m.residual()), jacobian_ws(m.jacobian());
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   // Step and tolerance as in test_derivative.cpp: h = 1e-6 keeps the truncation error
@@ -53,17 +53,17 @@ TEST(Jacobian, MatchesCentralDifferencesOfTheResidualAtRandomPoints) {
     const double t = u(rng), cj = 10.0 * (1.0 + u(rng));
     const double modes[1] = {trial % 2 ? 1.0 : 0.0};
     auto residual = [&](const std::vector<double>& yy, const std::vector<double>& yyp) {
-      m.residual().run({t, yy.data(), yyp.data(), nullptr, modes}, rws.data());
+      residual_ws.run({t, yy.data(), yyp.data(), nullptr, modes});
       std::vector<double> F(n);
-      for (std::size_t i = 0; i < n; ++i) F[i] = rws[m.residual().root_slots()[i]];
+      for (std::size_t i = 0; i < n; ++i) F[i] = residual_ws.root(i);
       return F;
     };
     std::vector<double> dense(n * n, 0.0);
-    m.jacobian().run({t, y.data(), yp.data(), nullptr, modes}, jws.data());
+    jacobian_ws.run({t, y.data(), yp.data(), nullptr, modes});
     for (const JacobianEntry& e : m.jacobian_entries()) {
       double v = 0.0;
-      if (e.dy != JacobianEntry::kZero) v += jws[e.dy];
-      if (e.dyp != JacobianEntry::kZero) v += cj * jws[e.dyp];
+      if (e.dy != JacobianEntry::kZero) v += jacobian_ws[e.dy];
+      if (e.dyp != JacobianEntry::kZero) v += cj * jacobian_ws[e.dyp];
       dense[e.row * n + e.col] = v;
     }
     for (std::size_t j = 0; j < n; ++j) {

@@ -56,15 +56,15 @@ TEST(Tape, MatchesRecursiveEvaluationOnRandomDags) {
     ExprPool p;
     const std::vector<ExprId> roots = random_dag(p, rng, 60);
     const Tape tape(p, roots);
-    std::vector<double> ws = tape.workspace();
+    TapeWorkspace ws(tape);
     for (int point = 0; point < 5; ++point) {
       const double y[3] = {u(rng), u(rng), u(rng)}, yp[3] = {u(rng), u(rng), u(rng)};
       const double in[1] = {u(rng)};
       const double t = u(rng);
-      tape.run({t, y, yp, in, nullptr}, ws.data());
+      ws.run({t, y, yp, in, nullptr});
       for (std::size_t r = 0; r < roots.size(); ++r) {
         // Same IEEE operations in the same order: the results agree to the bit.
-        EXPECT_EQ(ws[tape.root_slots()[r]], evaluate(p, roots[r], t, y, yp, in))
+        EXPECT_EQ(ws.root(r), evaluate(p, roots[r], t, y, yp, in))
             << "dag " << dag << " root " << r;
       }
     }
@@ -78,11 +78,11 @@ TEST(Tape, ModeHeldRelationsReadTheModeNotTheirOperands) {
   const ExprId e = p.select(rel, p.mul(p.constant(10.0), x), p.neg(x));
   const ExprId roots[1] = {e};
   const Tape tape(p, roots, ModeMap{{rel, 0}});
-  std::vector<double> ws = tape.workspace();
+  TapeWorkspace ws(tape);
   const double y[1] = {2.0};
   const double held_false[1] = {0.0}, held_true[1] = {1.0};
-  tape.run({0.0, y, nullptr, nullptr, held_false}, ws.data());
-  EXPECT_EQ(ws[tape.root_slots()[0]], -2.0);  // x > 0 is true, but the mode says false
-  tape.run({0.0, y, nullptr, nullptr, held_true}, ws.data());
-  EXPECT_EQ(ws[tape.root_slots()[0]], 20.0);
+  ws.run({0.0, y, nullptr, nullptr, held_false});
+  EXPECT_EQ(ws.root(0), -2.0);  // x > 0 is true, but the mode says false
+  ws.run({0.0, y, nullptr, nullptr, held_true});
+  EXPECT_EQ(ws.root(0), 20.0);
 }
