@@ -38,7 +38,7 @@ bool is_junction(Kind k);
 bool is_two_port(Kind k);
 
 // Thrown by evaluation in constant mode when an expression is not a constant; callers
-// turn it into a located ModelError or defer the expression.
+// turn it into a located SourceError or defer the expression.
 struct NotConstant {
   SourceLoc loc;
   std::string what;  // "time t", "signal x", ...
@@ -145,6 +145,8 @@ struct Ref {
   std::string text;                  // as written
 };
 
+class FunctionCall;  // functions.cpp: one call of a language function
+
 class Elaborator {
  public:
   Elaborator(const lang::Program& prog, const std::filesystem::path& model_file,
@@ -237,6 +239,7 @@ class Elaborator {
   void check_vector_arg(const RawNode& n, const std::string& name, const Value& v, int dim);
 
   friend class ConstGuard;
+  friend class FunctionCall;
 
   const lang::Program& prog_;
   std::filesystem::path model_file_;
@@ -281,7 +284,6 @@ class ConstGuard {
   bool saved_;
 };
 
-std::string loc_text(const SourceLoc& l);
 std::string element_name(std::size_t i, int rows, int cols);  // "[2]" or "[1,3]"; "" for a scalar
 
 }  // namespace bondsim::graph::detail

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "bondsim/solve/ida_integrator.h"
+#include "bondsim/solve/output_clock.h"
 #include "bondsim/solve/projection.h"
 #include "bondsim/solve/step_polynomial.h"
 
@@ -18,11 +19,6 @@ std::string fmt(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.10g", v);
   return buf;
-}
-
-std::string location(const dae::SourceLoc& w) {
-  if (w.file.empty()) return "";
-  return w.file + ":" + std::to_string(w.line) + ":" + std::to_string(w.column) + ": ";
 }
 
 // Why a restart failed, as an exception inside the run loop.
@@ -43,7 +39,7 @@ struct Simulator::Impl {
   std::vector<double> inputs, modes;
   std::unique_ptr<IdaIntegrator> ida;
   ConstraintProjection projection;
-  std::vector<double> ows, sws, tws;  // output, send, truth workspaces
+  dae::TapeWorkspace output_workspace, send_workspace, truth_workspace;
   std::vector<double> outputs, sends;
   std::vector<double> y_plain, yp_plain;  // n == 0 or before IDA exists
   StepPolynomial poly;                    // the last step's interpolant
@@ -54,9 +50,9 @@ struct Simulator::Impl {
       : model(m),
         opt(std::move(o)),
         projection(m),
-        ows(m.outputs().workspace()),
-        sws(m.sends().workspace()),
-        tws(m.truth().workspace()),
+        output_workspace(m.outputs()),
+        send_workspace(m.sends()),
+        truth_workspace(m.truth()),
         outputs(m.dae().outputs.size()),
         sends(m.sends().root_slots().size()) {
     for (const auto& in : m.dae().inputs) inputs.push_back(in.initial);
@@ -65,7 +61,7 @@ struct Simulator::Impl {
     yp_plain.assign(m.size(), 0.0);
     ybuf.assign(m.size(), 0.0);
     ypbuf.assign(m.size(), 0.0);
-    if (m.size() > 0) ida = std::make_unique<IdaIntegrator>(m, opt, inputs, modes);
+    if (m.size() > 0) ida = std::make_unique<IdaIntegrator>(m, opt);
     stats.unknowns = m.size();
     stats.jacobian_nonzeros = m.jacobian_entries().size();
     stats.relations = m.relations().size();
@@ -81,18 +77,19 @@ struct Simulator::Impl {
   }
 
   dae::EvalPoint at(double t) { return {t, y(), yp(), inputs.data(), modes.data()}; }
+  HeldSignals held() const { return {inputs.data(), modes.data()}; }
 
   // Truth value of every relation, computed (not held) at the current point.
   std::vector<double> truth(double t) {
-    model.truth().run(at(t), tws.data());
+    truth_workspace.run(at(t));
     std::vector<double> v;
-    for (std::uint32_t s : model.truth().root_slots()) v.push_back(tws[s]);
+    for (std::size_t k = 0; k < truth_workspace.roots(); ++k) v.push_back(truth_workspace.root(k));
     return v;
   }
 
   std::string relation_text(std::size_t k) const {
     const auto& r = model.relations()[k];
-    return location(r.where) + model.dae().text(r.node);
+    return location_prefix(r.where) + model.dae().text(r.node);
   }
 
   // Projection of the states onto the leftover constraints.  At t0 the model's fixed
@@ -126,7 +123,7 @@ struct Simulator::Impl {
     }
     if (!r.converged) {
       const auto& c = model.dae().constraints[r.worst];
-      throw RunFailure{location(c.where) + "cannot satisfy the constraint of " + c.origin +
+      throw RunFailure{location_prefix(c.where) + "cannot satisfy the constraint of " + c.origin +
                        " at t = " + fmt(t) + " s (residual " + fmt(r.residual) + ")"};
     }
     if (!initial) return;
@@ -134,7 +131,7 @@ struct Simulator::Impl {
       const auto& u = model.dae().unknowns[states[k]];
       const double moved = std::fabs(y()[states[k]] - target[k]);
       if (u.start_fixed && moved > 1e-9 * (1.0 + std::fabs(target[k])))
-        warnings.push_back(location(u.where) + "initial value " + u.name + " = " +
+        warnings.push_back(location_prefix(u.where) + "initial value " + u.name + " = " +
                            fmt(target[k]) + " changed to " + fmt(y()[states[k]]) +
                            " to satisfy the model's constraints");
     }
@@ -151,7 +148,7 @@ struct Simulator::Impl {
       if (ida) {
         // IDACalcIC only takes the scale of its trial step from tout1; it must not be t.
         if (!(tout1 - t > 1e-3 * opt.output_interval)) tout1 = t + opt.output_interval;
-        if (ida->restart(t, tout1))
+        if (ida->restart(t, tout1, held()))
           ++stats.restarts;
         else
           throw RunFailure{"no consistent initial values at t = " + fmt(t) + " s: " +
@@ -173,9 +170,8 @@ struct Simulator::Impl {
   // An output row from given unknowns (the consistent ones after a restart, or values
   // interpolated from the step polynomial).
   void emit(double t, const double* yy, const double* yyp) {
-    model.outputs().run({t, yy, yyp, inputs.data(), modes.data()}, ows.data());
-    const auto& slots = model.outputs().root_slots();
-    for (std::size_t i = 0; i < slots.size(); ++i) outputs[i] = ows[slots[i]];
+    output_workspace.run({t, yy, yyp, inputs.data(), modes.data()});
+    for (std::size_t i = 0; i < output_workspace.roots(); ++i) outputs[i] = output_workspace.root(i);
     Sample s;
     s.t = t;
     s.outputs = outputs;
@@ -211,9 +207,8 @@ struct Simulator::Impl {
 
   // Returns true if the inputs changed.
   bool do_exchange(double t, const double* yy, const double* yyp) {
-    model.sends().run({t, yy, yyp, inputs.data(), modes.data()}, sws.data());
-    const auto& slots = model.sends().root_slots();
-    for (std::size_t i = 0; i < slots.size(); ++i) sends[i] = sws[slots[i]];
+    send_workspace.run({t, yy, yyp, inputs.data(), modes.data()});
+    for (std::size_t i = 0; i < send_workspace.roots(); ++i) sends[i] = send_workspace.root(i);
     return exchange->exchange(t, sends, inputs);
   }
 
@@ -256,36 +251,21 @@ struct Simulator::Impl {
       if (exchange && do_exchange(t0, y(), yp())) restart(t0, tout1, false, {});
       emit(t0, y(), yp());
 
-      // Output times t0 + k dt (computed, not accumulated), and t_end itself.
-      const double ex_dt = exchange && exchange->interval() > 0 ? exchange->interval() : 0.0;
-      const double inf = std::numeric_limits<double>::infinity();
-      std::size_t k = 1, kx = 1;
-      bool outputs_done = opt.t_end <= t0;
-      const double eps = 1e-9 * dt;
-      auto next_output = [&] {
-        if (outputs_done) return inf;
-        const double tk = t0 + static_cast<double>(k) * dt;
-        return tk > opt.t_end - eps ? opt.t_end : tk;
-      };
-      // Without an exchange interval of its own, the exchange goes with every output.
-      auto next_exchange = [&] {
-        if (!exchange) return inf;
-        return ex_dt > 0 ? t0 + static_cast<double>(kx) * ex_dt : next_output();
-      };
+      OutputClock clock(t0, opt.t_end, dt, exchange != nullptr,
+                        exchange && exchange->interval() > 0 ? exchange->interval() : 0.0);
       int events_here = 0;
-      double last_event_t = -inf;
+      double last_event_t = -std::numeric_limits<double>::infinity();
       bool interrupted = false;
-      while (!outputs_done) {
+      while (!clock.outputs_done()) {
         if (!ida) {  // nothing to integrate: outputs of t and inputs only
-          const double te = std::min(next_output(), next_exchange());
-          if (te == next_exchange()) {
+          const double te = std::min(clock.next_output(), clock.next_exchange());
+          if (te == clock.next_exchange()) {
             do_exchange(te, y(), yp());  // new inputs are read by the next row as they are
-            ++kx;
+            clock.exchange_done();
           }
-          if (te == next_output()) {
+          if (te == clock.next_output()) {
             emit(te, y(), yp());
-            ++k;
-            outputs_done = te >= opt.t_end;
+            clock.output_done();
           }
           t = te;
           continue;
@@ -295,15 +275,13 @@ struct Simulator::Impl {
         // interpolated inside the step, like a row); nor past the next row when rows are
         // to be converged steps (stop_at_outputs).
         const bool stop_at_exchange = exchange && exchange->affects_solution();
-        double t_stop = stop_at_exchange ? std::min(opt.t_end, next_exchange()) : opt.t_end;
-        if (opt.stop_at_outputs) t_stop = std::min(t_stop, next_output());
+        double t_stop = stop_at_exchange ? std::min(opt.t_end, clock.next_exchange()) : opt.t_end;
+        if (opt.stop_at_outputs) t_stop = std::min(t_stop, clock.next_output());
         ida->set_stop_time(t_stop);
         double tret = t_stop;
-        // tout only sets IDA's first step size: the next row's time, not the end (and not
-        // the current time, when a restart fell on a row's time).
-        double tout = std::min(next_output(), t_stop);
-        if (!(tout > t + 1e-6 * dt)) tout = t_stop;
-        const int flag = ida->step(tout, tret);
+        // tout only sets IDA's first step size: the next row's time, not the end.
+        const double tout = clock.first_step_target(t, t_stop);
+        const int flag = ida->step(tout, tret, held());
         // (Before the flag: a stop makes the step fail.)
         if ((interrupted = stop_requested())) break;
         if (flag < 0) throw RunFailure{"IDA failed at t = " + fmt(tret) + " s: " + ida->last_error()};
@@ -311,43 +289,40 @@ struct Simulator::Impl {
         measure_drift(tret);
         const bool root = flag == IDA_ROOT_RETURN;
         const double limit = flag == IDA_TSTOP_RETURN ? t_stop : tret;
-        const double fuzz = 64 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::fabs(limit));
-        // Rows and exchanges inside the step, in time order: before a root only those
-        // strictly before it (the ones at the root show the state after the event).
+        // Rows and exchanges inside the step, in time order.
         bool restarted = false;
         for (;;) {
-          const double to = next_output(), tx = next_exchange();
+          const double to = clock.next_output(), tx = clock.next_exchange();
           const double te = std::min(to, tx);
-          if (root ? !(te < limit - fuzz) : !(te <= limit + fuzz)) break;
+          if (!OutputClock::inside_step(te, limit, root)) break;
           bool changed = false;
           if (te == tx) {
             interpolate_for(model.sends(), te);
             changed = do_exchange(te, ybuf.data(), ypbuf.data());
-            ++kx;
+            clock.exchange_done();
           }
           if (te == to) {
             emit_interpolated(te);
-            ++k;
-            outputs_done = te >= opt.t_end;
+            clock.output_done();
           }
           t = te;
           if (stop_requested()) break;
-          if (changed && !outputs_done) {
+          if (changed && !clock.outputs_done()) {
             poly.eval_all(te, y(), yp());
             ida->add_counters(stats);
-            restart(te, next_output(), false, {});
+            restart(te, clock.next_output(), false, {});
             restarted = true;
             break;
           }
         }
         if ((interrupted = stop_requested())) break;
-        if (restarted || outputs_done || !root) continue;
+        if (restarted || clock.outputs_done() || !root) continue;
         t = tret;
         events_here = (t - last_event_t <= 1e-12 * (1.0 + std::fabs(t))) ? events_here + 1 : 0;
         last_event_t = t;
         if (events_here > 100)
           throw RunFailure{"events chatter at t = " + fmt(t) + " s (over 100 at one instant)"};
-        handle_roots(t, next_output());
+        handle_roots(t, clock.next_output());
       }
       if (interrupted) {
         out.end = RunEnd::Interrupted;

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "bondsim/dae/analysis.h"
-#include "bondsim/dae/diagnostic.h"
 #include "bondsim/dae/structure.h"
+#include "diagnostics/source_error.h"
 #include "tests/dae/system_builder.h"
 
 using namespace bondsim::dae;
@@ -20,7 +20,7 @@ namespace {
 std::string error_of(System sys) {
   try {
     analyse(sys);
-  } catch (const ModelError& e) {
+  } catch (const bondsim::SourceError& e) {
     return e.what();
   }
   return "";
