@@ -51,8 +51,10 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # which Debian ships separately, so it fails to load; its pkg-config file is sound.
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
 
+include(GNUInstallDirs)
 enable_testing()
 
+add_subdirectory(layout)
 add_subdirectory(ipc)
 add_subdirectory(visual)
 add_subdirectory(bondsim)
@@ -64,3 +66,4 @@ endif()
 if(BONDSIM_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+include(cmake/install.cmake)

@@ -5,5 +5,5 @@ add_library(bondsim_lang
   program.cpp
 )
 target_include_directories(bondsim_lang PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(bondsim_lang PUBLIC bondsim_dae)
+target_link_libraries(bondsim_lang PUBLIC bondsim_dae PRIVATE bondsim_layout)
 bondsim_defaults(bondsim_lang)

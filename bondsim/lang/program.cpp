@@ -7,6 +7,7 @@
 
 #include "bondsim/dae/diagnostic.h"
 #include "bondsim/lang/parser.h"
+#include "layout/install_layout.h"
 
 namespace bondsim::lang {
 
@@ -84,6 +85,7 @@ std::vector<fs::path> import_search_path(const fs::path& importer_dir, const fs:
       b = e + 1;
     }
   }
+  if (const auto installed = layout::installed_library_dir()) dirs.push_back(*installed);
   return dirs;
 }
 

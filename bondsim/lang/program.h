@@ -24,8 +24,9 @@ struct Program {
 std::filesystem::path resolve_model_path(const std::filesystem::path& model);
 
 // Folders searched for `import NAME;` from a file in `importer_dir`, in order: that
-// folder, the nearest models/lib above the model file, each of library_path, then each
-// folder of $BONDSIM_LIB (':'-separated).
+// folder, the nearest models/lib above the model file, each of library_path, each
+// folder of $BONDSIM_LIB (':'-separated), then the installed model library
+// (<prefix>/share/bondsim/models/lib, found from the running program; layout/).
 std::vector<std::filesystem::path> import_search_path(
     const std::filesystem::path& importer_dir, const std::filesystem::path& model_file,
     const std::vector<std::filesystem::path>& library_path);

@@ -19,5 +19,5 @@ add_library(bondsim_multibody_builtins
 )
 target_include_directories(bondsim_multibody_builtins PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bondsim_multibody_builtins PUBLIC bondsim_graph bondsim_multibody bondsim_meshfile
-  nlohmann_json::nlohmann_json)
+  nlohmann_json::nlohmann_json PRIVATE bondsim_layout)
 bondsim_defaults(bondsim_multibody_builtins)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <system_error>
 
+#include "layout/install_layout.h"
+
 namespace bondsim::multibody {
 
 namespace fs = std::filesystem;
@@ -52,6 +54,7 @@ std::vector<fs::path> model_part_folders(const fs::path& model_file,
     if (colon == std::string::npos) break;
     start = colon + 1;
   }
+  if (const auto installed = layout::installed_parts_dir()) add_folder(out, *installed);
   return out;
 }
 

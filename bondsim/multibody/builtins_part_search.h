@@ -8,7 +8,9 @@
 //      folder upwards, that has a models/parts folder (a clone's models/abb_irb1600.bgm
 //      finds the shipped models/parts/*.stl);
 //   4. each library folder (--lib DIR), then DIR/parts;
-//   5. each folder of $BONDSIM_PARTS (colon-separated).
+//   5. each folder of $BONDSIM_PARTS (colon-separated);
+//   6. the installed parts (<prefix>/share/bondsim/models/parts, found from the
+//      running program; layout/).
 // In a folder: NAME.stl (any case of "stl"), then NAME.obj, NAME.ply, NAME.off, then
 // NAME itself when it names a file (a name given with its extension).
 

@@ -10,5 +10,5 @@ add_library(bondsim_visual_mesh
   part_loader.cpp
 )
 target_include_directories(bondsim_visual_mesh PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(bondsim_visual_mesh PUBLIC Eigen3::Eigen bondsim_meshfile PRIVATE assimp::assimp)
+target_link_libraries(bondsim_visual_mesh PUBLIC Eigen3::Eigen bondsim_meshfile PRIVATE assimp::assimp bondsim_layout)
 bondsim_defaults(bondsim_visual_mesh)

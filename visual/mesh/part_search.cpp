@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <system_error>
 
+#include "layout/install_layout.h"
+
 namespace bondsim::visual {
 
 namespace fs = std::filesystem;
@@ -73,6 +75,7 @@ PartSearchPath make_part_search_path(const fs::path& script_file,
     if (colon > from) add_folder(path, env_parts.substr(from, colon - from));
     from = colon + 1;
   }
+  if (const auto installed = layout::installed_parts_dir()) add_folder(path, *installed);
   return path;
 }
 

@@ -7,7 +7,9 @@
 //      script's folder and walking up, that has a models/parts folder (so a script in
 //      a clone's scripts/ finds the parts the project ships);
 //   4. each --parts DIR, in the order given;
-//   5. each folder of the BONDSIM_PARTS environment variable (colon-separated).
+//   5. each folder of the BONDSIM_PARTS environment variable (colon-separated);
+//   6. the installed parts (<prefix>/share/bondsim/models/parts, found from the
+//      running program; layout/).
 // A folder that appears twice is searched once, at its first place.  In a folder the
 // candidates are, in order: NAME.stl (any letter case of "stl"), then NAME.EXT for any
 // other extension assimp reads (alphabetically), then NAME itself if it already ends in
