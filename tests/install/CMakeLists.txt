@@ -7,5 +7,6 @@ foreach(how install deb)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_and_run.sh ${CMAKE_COMMAND} ${CMAKE_CPACK_COMMAND} ${CMAKE_BINARY_DIR}
             ${PROJECT_SOURCE_DIR} $<BOOL:${BONDSIM_SANITIZE}> ${how})
   set_tests_properties(install_${how}_irb1600_cosim_from_prefix PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
-    RESOURCE_LOCK bondsim_install_manifest)
+    RESOURCE_LOCK bondsim_install_manifest
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp")
 endforeach()

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the build tree into a temporary prefix and runs the installed programs from
 # there alone: a cwd inside the temporary folder, an environment holding only PATH
-# (system folders) and HOME, nothing copied from the source or build tree.
+# (system folders) and HOME (and, in a sanitized build, LSAN_OPTIONS), nothing copied
+# from the source or build tree.
 #   install_and_run.sh CMAKE CPACK BUILD_DIR SOURCE_DIR SANITIZED(0|1) install|deb
 # install: `cmake --install BUILD_DIR --prefix TMP/prefix`.  deb: the .deb `cpack -G DEB`
 # makes, unpacked with dpkg-deb into TMP/root (its prefix is /usr, so TMP/root/usr);
@@ -69,7 +70,9 @@ for up in "$tmp/work/own" "$tmp/work" "$tmp" "$(dirname "$tmp")" /; do
   [ ! -d "$up/models" ] || fail "$up/models exists: the walk-up search would find it"
 done
 cd "$tmp/work"
-run() { env -i PATH=/usr/local/bin:/usr/bin:/bin HOME="$tmp/work" "$@"; }
+keep=()  # a sanitized build's leak suppressions (libOSMesa's, tests/render/lsan.supp)
+if [ "$sanitized" = 1 ] && [ -n "${LSAN_OPTIONS:-}" ]; then keep=("LSAN_OPTIONS=$LSAN_OPTIONS"); fi
+run() { env -i PATH=/usr/local/bin:/usr/bin:/bin HOME="$tmp/work" "${keep[@]}" "$@"; }
 
 run "$prefix/bin/bondsim" run "$data/models/abb_irb1600.bgm" --with-visual "$data/scripts/abb_irb1600_12.scn" \
   --frames frames --fps 25 --out results.csv >run.log 2>&1 || { cat run.log; fail "the co-simulation failed"; }
