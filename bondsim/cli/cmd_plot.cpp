@@ -1,4 +1,5 @@
-// `bondsim plot FILE.csv COLUMN... [--out FILE.png] [--stacked] [--title TEXT]`
+// `bondsim plot FILE.csv COLUMN... [--out FILE.png] [--stacked] [--title TEXT]`, where a
+// COLUMN argument A,B,... is a panel of those columns (plot_spec.h).
 #include <iostream>
 #include <memory>
 
@@ -39,7 +40,10 @@ void add_plot_command(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<PlotArgs>();
   CLI::App* sub = app.add_subcommand("plot", "plot columns of a results CSV over time (PNG)");
   sub->add_option("CSV", a->csv, "results file written by bondsim run")->required()->check(CLI::ExistingFile);
-  sub->add_option("COLUMN", a->columns, "columns to plot; columns with one unit share a panel")->required();
+  sub->add_option("COLUMN", a->columns,
+                  "columns to plot; A,B,... makes a panel of exactly those columns, one per argument; "
+                  "without commas, columns with one unit share a panel")
+      ->required();
   sub->add_option("--out", a->out, "PNG file (default: the CSV's name with .png)");
   sub->add_option("--title", a->title, "plot title (default: the CSV's file name)");
   sub->add_flag("--stacked", a->stacked, "one panel per column");

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "bondsim/plot/panel_layout.h"
+
 namespace bondsim::plot {
 
 namespace {
@@ -17,30 +19,6 @@ namespace {
 // Distinct colours for up to eight curves per panel (then they repeat).
 constexpr int kPalette[8][3] = {{31, 119, 180}, {214, 39, 40},  {44, 160, 44},  {255, 127, 14},
                                 {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {23, 190, 207}};
-
-struct Range {
-  double lo = std::numeric_limits<double>::infinity();
-  double hi = -std::numeric_limits<double>::infinity();
-  void add(double v) {
-    if (std::isfinite(v)) {
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
-    }
-  }
-  // A little margin; a flat or empty range gets a visible height.
-  void pad() {
-    if (!(lo <= hi)) lo = -1, hi = 1;
-    if (hi - lo <= 1e-12 * std::max(1.0, std::fabs(hi))) {
-      const double d = std::max(1.0, std::fabs(hi)) * 0.1;
-      lo -= d;
-      hi += d;
-    } else {
-      const double d = 0.05 * (hi - lo);
-      lo -= d;
-      hi += d;
-    }
-  }
-};
 
 // Draws y(x) as polylines broken at non-finite values.
 void draw_curve(plstream& pls, const std::vector<double>& x, const std::vector<double>& y) {
@@ -70,7 +48,7 @@ void write_png(const PlotSpec& spec, const std::filesystem::path& out, PngSize s
   }
   if (spec.panels.empty()) throw std::runtime_error("nothing to plot, expected at least one column");
   const auto& x = *spec.x;
-  Range xr;
+  AxisRange xr;
   for (double v : x) xr.add(v);
   if (!(xr.lo < xr.hi)) xr.pad();
 
@@ -86,48 +64,60 @@ void write_png(const PlotSpec& spec, const std::filesystem::path& out, PngSize s
   pls->init();
   pls->ssub(1, static_cast<PLINT>(spec.panels.size()));
   pls->schr(0.0, 1.1);
+  const std::vector<AxisRange> ranges = panel_ranges(spec);
+  const PanelMargins margins = panel_margins(spec, ranges);
   for (std::size_t p = 0; p < spec.panels.size(); ++p) {
     const Panel& panel = spec.panels[p];
-    Range yr;
-    for (const Series& s : panel.series)
-      for (double v : *s.y) yr.add(v);
-    yr.pad();
+    const AxisRange& yr = ranges[p];
+    const bool first = p == 0, last = p + 1 == spec.panels.size();
     pls->adv(0);
-    pls->vsta();
+    // The margins are in character heights; the viewport is in the subpage's normalised
+    // coordinates.
+    PLFLT def_ht = 0, ht = 0, sx0 = 0, sx1 = 0, sy0 = 0, sy1 = 0;
+    pls->gchr(def_ht, ht);
+    pls->gspa(sx0, sx1, sy0, sy1);
+    const double sub_w = (sx1 - sx0) / ht, sub_h = (sy1 - sy0) / ht;
+    const double left = margins.left / sub_w, right = 1.0 - margins.right / sub_w;
+    const bool scaled = scaled_axis(yr);
+    pls->vpor(left, right, margins.bottom(last) / sub_h, 1.0 - margins.top(first, scaled) / sub_h);
     pls->wind(xr.lo, xr.hi, yr.lo, yr.hi);
     pls->width(1.0);
     pls->col0(15);  // light grid under the curves, then the black frame and labels
     pls->box("g", 0.0, 0, "g", 0.0, 0);
     pls->col0(1);
     pls->box("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
-    const bool last = p + 1 == spec.panels.size();
-    pls->lab(last ? spec.x_label.c_str() : "", panel.y_label.c_str(),
-             p == 0 ? spec.title.c_str() : "");
+    if (last) pls->mtex("b", 3.2, 0.5, 0.5, spec.x_label.c_str());
+    pls->mtex("l", margins.y_label_disp, 0.5, 0.5, panel.y_label.c_str());
+    if (first) pls->mtex("t", margins.title_disp(scaled), 0.5, 0.5, spec.title.c_str());
     std::vector<PLINT> opts, colours, styles;
     std::vector<PLFLT> widths;
     std::vector<const char*> names;
+    const std::vector<double> line_widths = curve_widths(panel, yr);
     for (std::size_t i = 0; i < panel.series.size(); ++i) {
       const PLINT colour = 2 + static_cast<PLINT>(i % 8);
+      const PLFLT w = line_widths[i];
       pls->col0(colour);
-      pls->width(2.0);
+      pls->width(w);
       draw_curve(*pls, x, *panel.series[i].y);
       opts.push_back(PL_LEGEND_LINE);
       colours.push_back(colour);
       styles.push_back(1);
-      widths.push_back(2.0);
+      widths.push_back(w);
       names.push_back(panel.series[i].name.c_str());
     }
     if (panel.series.size() > 1) {
       const auto n = static_cast<PLINT>(names.size());
       std::vector<PLINT> text_colours(names.size(), 1);
+      const double vp_w = (right - left) * sub_w;  // the legend's offsets are in viewport widths
       PLFLT lw = 0, lh = 0;
       pls->col0(1);
       pls->width(1.0);
       pls->legend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-                  PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.02, 0.02, 0.08, 0,
-                  1, 1, 0, 0, n, opts.data(), 1.0, 0.9, 2.0, 0.0, text_colours.data(),
-                  names.data(), nullptr, nullptr, nullptr, nullptr, colours.data(),
-                  styles.data(), widths.data(), nullptr, nullptr, nullptr, nullptr);
+                  PL_POSITION_RIGHT | PL_POSITION_OUTSIDE, margins.legend_gap / vp_w, 0.0,
+                  margins.legend_sample / vp_w, 0, 1, 1, 0, 0, n, opts.data(), 0.8, 0.9, 2.0, 0.0,
+                  text_colours.data(),
+                  names.data(), nullptr, nullptr, nullptr, nullptr, colours.data(), styles.data(),
+                  widths.data(), nullptr, nullptr, nullptr, nullptr);
     }
   }
   pls.reset();  // plend1: the driver writes the PNG here

@@ -40,3 +40,11 @@ target_link_libraries(test_engine_io PRIVATE bondsim_sinks bondsim_plot GTest::g
 bondsim_defaults(test_engine_io)
 gtest_discover_tests(test_engine_io DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+
+# Plot layout: panels, labels, legend placement, read back from the PNG.
+add_executable(test_engine_plot_layout test_plot_layout.cpp)
+target_link_libraries(test_engine_plot_layout PRIVATE bondsim_plot PNG::PNG GTest::gtest_main)
+target_include_directories(test_engine_plot_layout PRIVATE ${PROJECT_SOURCE_DIR})
+bondsim_defaults(test_engine_plot_layout)
+gtest_discover_tests(test_engine_plot_layout DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
