@@ -145,9 +145,9 @@ TEST(CosimEndToEnd, LiveFramesEqualTheRenderedTrajectory) {
   render.insert(render.end(), camera.begin(), camera.end());
   ct::Process r(render, d / "render.out", d / "render.err");
   ASSERT_EQ(r.exit_code(), 0) << r.err();
-  // 2 s at 25 fps: frames at 0 .. 1.96 s live; the render command also draws t = 2 s.
+  // 2 s at 25 fps: frames at 0 .. 1.96 s, live and rendered ([0, t_last) both).
   ASSERT_EQ(ct::count_frames(d / "live"), 50u);
-  ASSERT_EQ(ct::count_frames(d / "rendered"), 51u);
+  ASSERT_EQ(ct::count_frames(d / "rendered"), 50u);
   for (std::size_t k = 0; k < 50; ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%05zu.png", k);

@@ -57,6 +57,8 @@ TEST(CosimFrameSchedule, FramesAfterEachGridStateAreThoseStrictlyBeforeIt) {
   for (std::size_t i = 0; i <= 25000; ++i) {
     s.push(static_cast<double>(i) * 0.001, q, due);
     ASSERT_EQ(s.frames_scheduled(), (i + 39) / 40) << "after the state at " << i << " ms";
+    // The render command's count for a trajectory ending there: the same rule.
+    ASSERT_EQ(bv::frame_count(static_cast<double>(i) * 0.001, 25.0), (i + 39) / 40) << i << " ms";
   }
   // The same at 30 fps, whose frame times are not on the millisecond grid except every
   // 100 ms: frames k with k / 30 < i / 1000, i.e. 1000 k < 30 i.
@@ -64,6 +66,7 @@ TEST(CosimFrameSchedule, FramesAfterEachGridStateAreThoseStrictlyBeforeIt) {
   for (std::size_t i = 0; i <= 5000; ++i) {
     s30.push(static_cast<double>(i) * 0.001, q, due);
     ASSERT_EQ(s30.frames_scheduled(), (30 * i + 999) / 1000) << "after the state at " << i << " ms";
+    ASSERT_EQ(bv::frame_count(static_cast<double>(i) * 0.001, 30.0), (30 * i + 999) / 1000) << i << " ms";
   }
   // A frame held back at such a state still gets the values of the two states around
   // its time, as the trajectory interpolation gives them, to the bit.

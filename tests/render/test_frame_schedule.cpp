@@ -7,13 +7,19 @@
 
 namespace bv = bondsim::visual;
 
-TEST(FrameSchedule, FramesRunFromZeroToTheLastWholeFrame) {
-  EXPECT_EQ(bv::frame_count(0.0, 25.0), 1u);
-  EXPECT_EQ(bv::frame_count(1.0, 25.0), 26u);
-  EXPECT_EQ(bv::frame_count(1.039, 25.0), 26u);
-  EXPECT_EQ(bv::frame_count(1.04, 25.0), 27u);
-  EXPECT_EQ(bv::frame_count(25.0, 25.0), 626u);  // Eq. 3's 25 s: frames 0..625
-  EXPECT_EQ(bv::frame_count(0.1, 30.0), 4u);     // 0.1 * 30 = 2.9999999999999996 in binary
+// Frames cover [0, T): frame k (t = k / fps) exists when k / fps < T, as in a live run
+// (tests/cosim/test_frame_schedule.cpp counts the same frames from the exchanged states).
+TEST(FrameSchedule, FramesCoverZeroUpToTheLastRowsTime) {
+  EXPECT_EQ(bv::frame_count(0.0, 25.0), 0u);
+  EXPECT_EQ(bv::frame_count(0.001, 25.0), 1u);   // frame 0 only
+  EXPECT_EQ(bv::frame_count(1.0, 25.0), 25u);    // 0 .. 0.96 s
+  EXPECT_EQ(bv::frame_count(1.039, 25.0), 26u);  // 0 .. 1.00 s
+  EXPECT_EQ(bv::frame_count(1.04, 25.0), 26u);   // 1.04 s is the end instant
+  EXPECT_EQ(bv::frame_count(1.041, 25.0), 27u);
+  EXPECT_EQ(bv::frame_count(25.0, 25.0), 625u);  // Eq. 3's 25 s: frames 0..624
+  // Products a few ulps off a whole frame count as that frame: the end instant.
+  EXPECT_EQ(bv::frame_count(280 * 0.001, 25.0), 7u);   // 0.28 * 25 = 7.000000000000001
+  EXPECT_EQ(bv::frame_count(0.29, 100.0), 29u);        // 0.29 * 100 = 28.999999999999996
   EXPECT_DOUBLE_EQ(bv::frame_time(625, 25.0), 25.0);
   EXPECT_THROW(bv::frame_count(1.0, 0.0), std::invalid_argument);
   EXPECT_THROW(bv::frame_count(-1.0, 25.0), std::invalid_argument);

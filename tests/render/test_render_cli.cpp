@@ -39,15 +39,17 @@ TEST(RenderCli, OneFrameHasTheRequestedSize) {
 }
 
 TEST(RenderCli, SequenceFramesMatchSingleRendersAtTheSamePoses) {
-  // 0.2 s at 25 fps: frames 0..5.  Rows at t = 0, 0.08 and 0.2 give exact joint values
-  // at frames 0, 2 and 5; a pinned camera (target and distance given) makes the
-  // sequence's framing and a single frame's the same, so the bytes must agree.
+  // 0.24 s at 25 fps: frames 0..5 ([0, 0.24) s).  Rows at t = 0, 0.08 and 0.2 give exact
+  // joint values at frames 0, 2 and 5 (the last row holds the pose of 0.2 s); a pinned
+  // camera (target and distance given) makes the sequence's framing and a single
+  // frame's the same, so the bytes must agree.
   const bt::ScratchDir dir("cli_sequence");
   write_text(dir.path / "traj.csv",
              "t_s,q1_deg,q2_deg,q3_deg,q4_deg,q5_deg,q6_deg,tip_x_mm\n"
              "0,0,0,0,0,0,0,815\n"
              "0.08,30,10,-10,45,20,0,1\n"
-             "0.2,-60,-30,20,90,-45,180,2\n");
+             "0.2,-60,-30,20,90,-45,180,2\n"
+             "0.24,-60,-30,20,90,-45,180,3\n");
   const std::string camera = " --azimuth 30 --elevation 20 --target 300,600,0 --distance 5000 --size 160x120";
   const auto r = bt::run_command(exe + " render " + robot + " --trajectory " + (dir.path / "traj.csv").string() +
                                  " --frames " + (dir.path / "frames").string() + camera);
@@ -78,6 +80,18 @@ TEST(RenderCli, BadCsvIsALocatedErrorAndWritesNoFrames) {
                                  (dir.path / "frames").string());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.stderr_text, csv.string() + ":3:6: error: 'zero' is not a finite number, expected the value of q1_rad\n");
+  EXPECT_FALSE(fs::exists(dir.path / "frames"));
+}
+
+TEST(RenderCli, ATrajectoryEndingAtTimeZeroHasNoFramesAndIsAnError) {
+  const bt::ScratchDir dir("cli_instant");
+  const fs::path csv = dir.path / "traj.csv";
+  write_text(csv, "t_s,q1_rad\n0,0\n");
+  const auto r = bt::run_command(exe + " render " + pendulum + " --trajectory " + csv.string() + " --frames " +
+                                 (dir.path / "frames").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.stderr_text, "bondsim-visual: error: " + csv.string() +
+                               ": found its last row at t = 0 s, expected a later time: the frames cover [0, t_last)\n");
   EXPECT_FALSE(fs::exists(dir.path / "frames"));
 }
 

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "visual/cli/commands.h"
+#include "visual/cli/number_format.h"
 #include "visual/cli/scene_options.h"
 #include "visual/cli/view_options.h"
 #include "visual/image/atomic_file.h"
@@ -75,6 +76,9 @@ void render_frame_sequence(const Scene& scene, const RenderCommandOptions& o) {
   }
   if (!(o.fps > 0.0)) throw std::runtime_error("--fps: expected a positive number of frames per second");
   const std::size_t count = frame_count(std::max(trajectory.end_time(), 0.0), o.fps);
+  if (count == 0)
+    throw std::runtime_error(o.trajectory + ": found its last row at t = " + short_number(trajectory.end_time()) +
+                             " s, expected a later time: the frames cover [0, t_last)");
 
   std::vector<Pose> joint_values;
   std::vector<BodyPoses> frames;

@@ -28,7 +28,7 @@ std::size_t frame_count(double end_time_s, double fps) {
   if (!(end_time_s >= 0.0) || !std::isfinite(end_time_s))
     throw std::invalid_argument("the trajectory must end at a time >= 0");
   const double frames = end_time_s * fps;
-  return static_cast<std::size_t>(std::floor(frames + frame_rounding_slack(frames))) + 1;
+  return static_cast<std::size_t>(std::ceil(std::max(0.0, frames - frame_rounding_slack(frames))));
 }
 
 }  // namespace bondsim::visual

@@ -1,8 +1,9 @@
 #pragma once
 // A joint trajectory sampled in time (from the dynamics' CSV output) and the frame
-// schedule of a rendered sequence: frame k shows time k / fps, for k = 0 ..
-// floor(T * fps) with T the last sample time; between samples joint values are
-// interpolated linearly, before the first and after the last they are held.
+// schedule of a rendered sequence: frame k shows time k / fps, for the k with
+// k / fps < T, T the last sample time (frames cover [0, T), as a live co-simulation's do:
+// visual/serve/frame_schedule.h); between samples joint values are interpolated
+// linearly, before the first and after the last they are held.
 
 #include <algorithm>
 #include <cstddef>
@@ -21,9 +22,11 @@ struct Trajectory {
   double end_time() const { return times_s.back(); }
 };
 
-// Frames of a sequence at `fps` up to `end_time_s`: floor(end * fps) + 1 (frame 0 at
-// t = 0).  A product like 25 s * 25 fps that lands on an integer up to rounding counts
-// as that integer.  Throws std::invalid_argument for fps <= 0 or a negative end time.
+// Frames of a sequence at `fps` over [0, end_time_s): ceil(end * fps), so 25 s at 25 fps
+// is 625 frames (0 .. 624; the frame at t = 25 s, the end instant, is not made) and an
+// end at t = 0 gives none.  A product like 25 s * 25 fps that lands on an integer up to
+// rounding counts as that integer.  Throws std::invalid_argument for fps <= 0 or a
+// negative end time.
 std::size_t frame_count(double end_time_s, double fps);
 inline double frame_time(std::size_t k, double fps) { return static_cast<double>(k) / fps; }
 
