@@ -11,7 +11,7 @@
 #   streaming, --with-visual the same with --exchange streaming
 #   main job                 .ci/main-job irb1600 --no-setup: the run with 625 frames at
 #                            640x480, both plots and the MP4
-# Targets (issue 5): lock-step run <= 2 s, main job <= 15 s.
+# Targets (README, "Benchmarks"): lock-step run <= 2 s, main job <= 15 s.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build=$root/build/release

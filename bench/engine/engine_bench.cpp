@@ -1,5 +1,5 @@
 // Engine benchmark: wall time, IDA steps, residual and Jacobian evaluations for the
-// issue's test models, and a mass-spring chain of growing size with the dense and the
+// engine's test models, and a mass-spring chain of growing size with the dense and the
 // sparse (KLU) linear solver.  Medians over repetitions; every configuration runs in
 // the same process, one after another, so the ratios compare like with like.
 //
@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
     row(name, m, m.stats.linear_solver.c_str());
     std::fflush(stdout);
   }
-  // The paper's two models (issue 4), with their own run settings: 25 s and 1 s, rows
+  // The paper's two models, with their own run settings: 25 s and 1 s, rows
   // every 1 ms.
   for (const char* name : {"abb_irb1600", "impact_pendulum"}) {
     if (skip_models) break;

@@ -6,7 +6,7 @@ target_include_directories(bondsim_sinks PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bondsim_sinks PUBLIC bondsim_solve Threads::Threads)
 bondsim_defaults(bondsim_sinks)
 
-# The IPC component's runtime (issue 5): the model's ipc block exchanged with the
+# The IPC component's runtime: the model's ipc block exchanged with the
 # visualizer over bondsim_ipc, and the received columns of the result rows.
 add_library(bondsim_ipc_exchange
   ipc_layout.cpp

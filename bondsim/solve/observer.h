@@ -1,8 +1,8 @@
 #pragma once
 // How the solver talks to the rest of the program during a run.
 //
-// Observers (result sinks: CSV, progress, later the IPC runtime's logging) receive every
-// output sample in time order.  An InputExchange (the IPC runtime of issue 5) is called
+// Observers (result sinks: CSV, progress, the received IPC columns) receive every
+// output sample in time order.  An InputExchange (the IPC runtime, bondsim/sinks/) is called
 // at its exchange times with the values the model sends and may write new values of the
 // model's inputs; the solver then restarts cleanly from the current state, since the
 // inputs are piecewise constant signals in the equations.

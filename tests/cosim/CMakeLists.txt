@@ -1,4 +1,4 @@
-# tests/cosim/: the co-simulation (issue 5).  Unit tests of its pieces in process, then
+# tests/cosim/: the co-simulation.  Unit tests of its pieces in process, then
 # the two real programs as processes: end to end (the IRB 1600 and both pendulums),
 # streaming and TCP, and the faults (kill -9 either side, a silent peer, no server, a
 # handshake mismatch).

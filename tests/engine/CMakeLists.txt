@@ -1,4 +1,4 @@
-# engine/: the issue's end-to-end model tests (model files in models/ through the front
+# engine/: the engine's end-to-end model tests (model files in models/ through the front
 # end and the solver, against analytic solutions), and the bondsim program itself.
 add_executable(test_engine_models
   test_mass_spring_damper.cpp

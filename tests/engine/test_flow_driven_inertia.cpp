@@ -1,4 +1,4 @@
-// tests/engine/models/flow_driven_inertia.bgm: the higher-index case of the issue.  The
+// tests/engine/models/flow_driven_inertia.bgm: the higher-index engine test model.  The
 // flow source dictates the inertia's velocity; the model's p0 = 0 contradicts it and
 // initialisation must move it (and warn); the source effort is e = m f' + c f.
 #include <gtest/gtest.h>

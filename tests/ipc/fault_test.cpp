@@ -265,8 +265,8 @@ TEST_P(Fault, ServerThatIsNotThere) {
 
 // The client retries a refused TCP connect every 20 ms until the connect timeout. On a
 // slow machine the last retry can start just before the deadline and be cut off unanswered;
-// the refusal the earlier attempts got must still be what the error says (CI once reported
-// "no answer to the connection attempt" here). Sweeping the timeout over one retry period
+// the refusal the earlier attempts got must still be what the error says, never "no
+// answer to the connection attempt". Sweeping the timeout over one retry period
 // puts the deadline at every phase of the retry cycle.
 TEST(TcpConnect, ARefusedPortIsReportedAsRefusedWhereverTheDeadlineFalls) {
   boost::asio::io_context io;

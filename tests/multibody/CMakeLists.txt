@@ -1,4 +1,4 @@
-# tests/multibody/: the multibody library and the paper's models (issue 4).
+# tests/multibody/: the multibody library and the paper's models.
 
 # Independent reference solutions (header-only, tests/support/) proved by their own tests:
 # recursive Newton-Euler vs Lagrange, the Eq. 3 trajectory, the exact pinned rod, the

@@ -73,7 +73,7 @@ TEST(ImpactPendulumModel, FallsLikeTheExactPinnedRodUntilTheImpact) {
   std::printf("pendulum: %zu samples before the impact, max angle error %.3e rad, tip x %.3e mm\n", compared, worst,
               worst_tip);
   EXPECT_GT(compared, 150u);
-  EXPECT_LE(worst, 1e-6);     // the bound
+  EXPECT_LE(worst, 1e-6);     // the required bound (README)
   EXPECT_LE(worst_tip, 1e-3); // 1e-6 rad on a 1 m rod
 }
 
@@ -104,7 +104,7 @@ TEST(ImpactPendulumModel, EnergyConstantBeforeTheImpactAndNeverGrowingAfter) {
   const double E_end = run.at(run.t.size() - 1, "energy_J");
   std::printf("pendulum: energy drift before impact %.3e J, largest growth after %.3e J, energy at 1 s %.6f J\n",
               drift, growth, E_end);
-  EXPECT_LE(drift, 1e-8);  // the bound
+  EXPECT_LE(drift, 1e-8);  // the required bound (README)
   // After the impact the total (kinetic + gravity + contact spring) can only fall:
   // damping and friction take energy out.  Growth is allowed only at the integration's
   // own accuracy, the 1e-8 J it keeps before the impact.

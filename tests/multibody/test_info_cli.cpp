@@ -1,6 +1,6 @@
 // `bondsim info MODEL --json` through the real executable: the IRB 1600's seven bodies
 // with the robot's 250 kg spread by volume, centres of mass in their joints' frames and
-// inertias, checked against the part meshes measured here directly (meshfile reader +
+// inertias, checked against the part meshes measured by this test itself (meshfile reader +
 // mass properties, without the model, the language or the builtins); and its errors.
 
 #include <gtest/gtest.h>

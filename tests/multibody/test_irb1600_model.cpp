@@ -64,7 +64,7 @@ TEST(Irb1600Model, TipFollowsTheDhSolutionWithinAMicrometre) {
   }
   std::printf("IRB 1600: max tip deviation from DH %.3e m (t = %.3f s), max joint angle error %.3e rad\n", worst,
               worst_t, worst_q);
-  // The bound (the paper's Fig. 12a): positions are integrated from the
+  // The paper's bound (its Fig. 12a): positions are integrated from the
   // velocities, so this measures the integration, not the kinematics.
   EXPECT_LE(worst, 1e-6);
   // The joint angles integrate the prescribed rates alone: far more accurate.

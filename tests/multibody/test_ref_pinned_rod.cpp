@@ -57,7 +57,7 @@ TEST(ReferencePinnedRod, ContactTimesOfThePaper) {
   const double ground = 0.173648;
   // On the rod axis at the tip: sin(theta) = 0.173648, i.e. 80 deg from the vertical.
   EXPECT_NEAR(rod.contact_angle(ground, false) * 180.0 / std::numbers::pi, 10.0, 1e-4);
-  // The issue gives the times to five decimals: +-5e-6 s.
+  // The reference times are given to five decimals: +-5e-6 s.
   EXPECT_NEAR(rod.contact_time(ground, false), 0.15410, 5e-6);
   EXPECT_NEAR(rod.contact_time(ground, true), 0.14919, 5e-6);
   // The rim touches first: it sits D/2 cos(theta) lower than the axis point.

@@ -1,4 +1,4 @@
-# tests/visual/: the visualizer's front half (issue 2): the scene-script language
+# tests/visual/: the visualizer's front half: the scene-script language
 # (lexer, parser, scene building, transforms), the meshes (primitives, polygons,
 # normals, part search and loading), kinematics and probes against the paper's DH
 # solution, and the `bondsim-visual` check/probe command line.  One file per stage.

@@ -22,7 +22,8 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 // Both sides are a product of six rigid transforms in double precision on lengths of
-// ~1000 mm: rounding is ~1e-12 mm; the brief's 1e-9 mm leaves three orders of margin.
+// ~1000 mm: rounding is ~1e-12 mm; the required 1e-9 mm (README, "What the tests
+// prove") leaves three orders of margin.
 constexpr double kTolMm = 1e-9;
 
 const bv::Scene& robot() {

@@ -1,8 +1,9 @@
 #pragma once
 // llvmpipe allocates and frees large scratch buffers every frame.  With glibc's
 // defaults the freed memory goes back to the kernel (trim / munmap) and comes back as
-// fresh zeroed pages on the next frame; measured here, stopping that roughly doubled
-// the frame rate.  This raises glibc's trim and mmap thresholds once per process.
+// fresh zeroed pages on the next frame; stopping that gives about 35 % more frames per
+// second (docs/rendering.md, "Memory").  This raises glibc's trim and mmap thresholds
+// once per process.
 
 namespace bondsim::visual {
 
