@@ -115,9 +115,8 @@ void write_png(const PlotSpec& spec, const std::filesystem::path& out, PngSize s
       pls->legend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
                   PL_POSITION_RIGHT | PL_POSITION_OUTSIDE, margins.legend_gap / vp_w, 0.0,
                   margins.legend_sample / vp_w, 0, 1, 1, 0, 0, n, opts.data(), 0.8, 0.9, 2.0, 0.0,
-                  text_colours.data(),
-                  names.data(), nullptr, nullptr, nullptr, nullptr, colours.data(), styles.data(),
-                  widths.data(), nullptr, nullptr, nullptr, nullptr);
+                  text_colours.data(), names.data(), nullptr, nullptr, nullptr, nullptr, colours.data(),
+                  styles.data(), widths.data(), nullptr, nullptr, nullptr, nullptr);
     }
   }
   pls.reset();  // plend1: the driver writes the PNG here
