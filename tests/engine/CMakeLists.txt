@@ -1,4 +1,4 @@
-# engine/: the issue's end-to-end model tests (model files in models/ through the front
+# engine/: the engine's end-to-end model tests (model files in models/ through the front
 # end and the solver, against analytic solutions), and the bondsim program itself.
 add_executable(test_engine_models
   test_mass_spring_damper.cpp
@@ -42,4 +42,12 @@ target_link_libraries(test_engine_io PRIVATE bondsim_sinks bondsim_plot bondsim_
 target_include_directories(test_engine_io PRIVATE ${PROJECT_SOURCE_DIR})
 bondsim_defaults(test_engine_io)
 gtest_discover_tests(test_engine_io DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+
+# Plot layout: panels, labels, legend placement, read back from the PNG.
+add_executable(test_engine_plot_layout test_plot_layout.cpp)
+target_link_libraries(test_engine_plot_layout PRIVATE bondsim_plot PNG::PNG GTest::gtest_main)
+target_include_directories(test_engine_plot_layout PRIVATE ${PROJECT_SOURCE_DIR})
+bondsim_defaults(test_engine_plot_layout)
+gtest_discover_tests(test_engine_plot_layout DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
