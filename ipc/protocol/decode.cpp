@@ -34,7 +34,58 @@ std::string hex16(std::uint16_t v) {
   return b;
 }
 
-Hello read_hello(WireReader& r) {
+// Version 2 frames are the ones that carry contact pairs: at least one (a frame without
+// any is version 1), so each message has a single encoding.
+std::uint32_t pair_count(WireReader& r, std::string_view frame, std::size_t min_pair_bytes) {
+  const std::uint64_t at = r.offset();
+  const std::uint32_t n = r.count("contact pair count", min_pair_bytes);
+  if (n == 0) {
+    throw_malformed(at, "a version-2 " + std::string(frame) + " with 0 contact pairs",
+                    "at least one (a frame without contact pairs is version 1)");
+  }
+  return n;
+}
+
+std::vector<std::string> read_pair_names(WireReader& r, std::string_view frame) {
+  const std::uint32_t n = pair_count(r, frame, 2);
+  std::vector<std::string> names;
+  names.reserve(n);
+  for (std::uint32_t i = 0; i < n; ++i) names.push_back(r.str("contact pair name"));
+  return names;
+}
+
+Point3 read_point(WireReader& r, std::string_view x, std::string_view y, std::string_view z) {
+  Point3 p;
+  p.x = r.f64(x);
+  p.y = r.f64(y);
+  p.z = r.f64(z);
+  return p;
+}
+
+// Into existing storage (the hot path reuses it).  Values are any f64, as probe
+// coordinates are: the receiver judges them.
+void read_contacts(WireReader& r, std::vector<PairContacts>& contacts) {
+  const std::uint32_t n = pair_count(r, "PROBE", 4 + kContactPointBytes);
+  contacts.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint64_t at = r.offset();
+    const std::uint32_t k = r.count("contact point count", kContactPointBytes);
+    if (k < 1 || k > kMaxContactPoints) {
+      throw_malformed(at, "PROBE contact pair " + std::to_string(i + 1) + " with " + std::to_string(k) + " points",
+                      "1 to " + std::to_string(kMaxContactPoints));
+    }
+    PairContacts& pair = contacts[i];
+    pair.resize(k);
+    for (ContactPoint& c : pair) {
+      c.distance = r.f64("contact distance");
+      c.on_a = read_point(r, "contact a x", "contact a y", "contact a z");
+      c.on_b = read_point(r, "contact b x", "contact b y", "contact b z");
+      c.normal = read_point(r, "contact normal x", "contact normal y", "contact normal z");
+    }
+  }
+}
+
+Hello read_hello(WireReader& r, std::uint16_t version) {
   Hello m;
   const std::uint32_t n = r.count("signal count", 4);  // two empty strings at least
   m.signals.reserve(n);
@@ -49,10 +100,11 @@ Hello read_hello(WireReader& r) {
   for (std::uint32_t i = 0; i < np; ++i) m.probes.push_back(r.str("probe name"));
   m.token = r.str("token");
   m.software = r.str("software");
+  if (version == kContactsVersion) m.contacts = read_pair_names(r, "HELLO");
   return m;
 }
 
-Welcome read_welcome(WireReader& r) {
+Welcome read_welcome(WireReader& r, std::uint16_t version) {
   Welcome m;
   const std::uint32_t n = r.count("joint count", 2);
   m.joint_units.reserve(n);
@@ -61,6 +113,7 @@ Welcome read_welcome(WireReader& r) {
   m.probes.reserve(np);
   for (std::uint32_t i = 0; i < np; ++i) m.probes.push_back(r.str("probe name"));
   m.software = r.str("software");
+  if (version == kContactsVersion) m.contacts = read_pair_names(r, "WELCOME");
   return m;
 }
 
@@ -74,7 +127,7 @@ void read_state(WireReader& r, std::uint64_t seq, double t, State& m) {
   for (std::uint32_t i = 0; i < n; ++i) m.values[i] = r.f64("joint value");
 }
 
-void read_probe(WireReader& r, std::uint64_t seq, double t, ProbeReply& m) {
+void read_probe(WireReader& r, std::uint16_t version, std::uint64_t seq, double t, ProbeReply& m) {
   m.seq = seq;
   m.t = t;
   const std::uint32_t n = r.count("point count", 24);
@@ -85,6 +138,16 @@ void read_probe(WireReader& r, std::uint64_t seq, double t, ProbeReply& m) {
     p.y = r.f64("probe y");
     p.z = r.f64("probe z");
   }
+  if (version == kContactsVersion) {
+    read_contacts(r, m.contacts);
+  } else {
+    m.contacts.clear();
+  }
+}
+
+bool has_version_2_layout(std::uint16_t type) {
+  const auto t = static_cast<MessageType>(type);
+  return t == MessageType::Hello || t == MessageType::Welcome || t == MessageType::Probe;
 }
 
 }  // namespace
@@ -109,9 +172,9 @@ void FrameDecoder::check_header_prefix() const {
   }
   if (have >= kVersionAt + 2) {
     const std::uint16_t version = le16(h + kVersionAt);
-    if (version != kProtocolVersion) {
+    if (version < kProtocolVersion || version > kLatestVersion) {
       throw_malformed(consumed_ + kVersionAt, "protocol version " + std::to_string(version),
-                      "version " + std::to_string(kProtocolVersion));
+                      "version " + std::to_string(kProtocolVersion) + " or " + std::to_string(kLatestVersion));
     }
   }
   if (have >= kTypeAt + 2) {
@@ -119,6 +182,12 @@ void FrameDecoder::check_header_prefix() const {
     if (type < kFirstType || type > kLastType) {
       throw_malformed(consumed_ + kTypeAt, "message type " + hex16(type),
                       "1 (HELLO) to 7 (ERROR)");
+    }
+    const std::uint16_t version = le16(h + kVersionAt);
+    if (version == kContactsVersion && !has_version_2_layout(type)) {
+      throw_malformed(consumed_ + kVersionAt,
+                      "a " + std::string(type_name(static_cast<MessageType>(type))) + " of protocol version 2",
+                      "version 1 (only HELLO, WELCOME and PROBE have a version-2 layout)");
     }
   }
   if (have >= kLengthAt + 4) {
@@ -171,7 +240,7 @@ void FrameDecoder::parse_payload(Parse parse) {
   const std::uint32_t length = le32(h + kLengthAt);
   const auto type = static_cast<MessageType>(le16(h + kTypeAt));
   WireReader r({h + kHeaderSize, length}, consumed_ + kHeaderSize, type_name(type));
-  parse(r, type, le64(h + kSeqAt), std::bit_cast<double>(le64(h + kTimeAt)));
+  parse(r, type, le16(h + kVersionAt), le64(h + kSeqAt), std::bit_cast<double>(le64(h + kTimeAt)));
   r.expect_end();
   start_ += kHeaderSize + length;
   consumed_ += kHeaderSize + length;
@@ -180,10 +249,10 @@ void FrameDecoder::parse_payload(Parse parse) {
 std::optional<Message> FrameDecoder::next() {
   if (!next_type()) return std::nullopt;
   Message m;
-  parse_payload([&](WireReader& r, MessageType type, std::uint64_t seq, double t) {
+  parse_payload([&](WireReader& r, MessageType type, std::uint16_t version, std::uint64_t seq, double t) {
     switch (type) {
-      case MessageType::Hello: m = read_hello(r); break;
-      case MessageType::Welcome: m = read_welcome(r); break;
+      case MessageType::Hello: m = read_hello(r, version); break;
+      case MessageType::Welcome: m = read_welcome(r, version); break;
       case MessageType::Reject: m = Reject{r.str("reason")}; break;
       case MessageType::State: {
         State s;
@@ -193,7 +262,7 @@ std::optional<Message> FrameDecoder::next() {
       }
       case MessageType::Probe: {
         ProbeReply p;
-        read_probe(r, seq, t, p);
+        read_probe(r, version, seq, t, p);
         m = std::move(p);
         break;
       }
@@ -206,13 +275,16 @@ std::optional<Message> FrameDecoder::next() {
 
 bool FrameDecoder::next_into(State& into) {
   if (next_type() != MessageType::State) return false;
-  parse_payload([&](WireReader& r, MessageType, std::uint64_t seq, double t) { read_state(r, seq, t, into); });
+  parse_payload(
+      [&](WireReader& r, MessageType, std::uint16_t, std::uint64_t seq, double t) { read_state(r, seq, t, into); });
   return true;
 }
 
 bool FrameDecoder::next_into(ProbeReply& into) {
   if (next_type() != MessageType::Probe) return false;
-  parse_payload([&](WireReader& r, MessageType, std::uint64_t seq, double t) { read_probe(r, seq, t, into); });
+  parse_payload([&](WireReader& r, MessageType, std::uint16_t version, std::uint64_t seq, double t) {
+    read_probe(r, version, seq, t, into);
+  });
   return true;
 }
 

@@ -65,6 +65,18 @@ std::optional<std::string> check_probes(const std::vector<std::string>& wanted,
   return std::nullopt;
 }
 
+std::optional<std::string> check_contacts(const std::vector<std::string>& wanted,
+                                          const std::vector<std::string>& offered, const std::string& server) {
+  std::set<std::string> seen;
+  for (const auto& c : wanted) {
+    if (!seen.insert(c).second) return "contact pair '" + c + "' is asked for twice";
+    if (std::find(offered.begin(), offered.end(), c) == offered.end()) {
+      return "contact pair '" + c + "' is not declared by " + server + ", expected one of: " + list(offered);
+    }
+  }
+  return std::nullopt;
+}
+
 std::string server_name(const std::string& software) {
   return software.empty() ? std::string("the server") : "'" + software + "'";
 }
@@ -90,17 +102,33 @@ std::optional<std::string> check_hello(const Hello& hello, const ServerOffer& of
   const std::string server = server_name(offer.software);
   if (auto e = check_signal_names(hello.signals)) return e;
   if (auto e = check_units(hello.signals, offer.joint_units, server)) return e;
-  return check_probes(hello.probes, offer.probes, server);
+  if (auto e = check_probes(hello.probes, offer.probes, server)) return e;
+  return check_contacts(hello.contacts, offer.contacts, server);
 }
 
 std::optional<std::string> check_welcome(const Welcome& welcome, const Hello& sent) {
   const std::string server = server_name(welcome.software);
   if (auto e = check_units(sent.signals, welcome.joint_units, server)) return e;
-  return check_probes(sent.probes, welcome.probes, server);
+  if (auto e = check_probes(sent.probes, welcome.probes, server)) return e;
+  if (welcome.contacts != sent.contacts) {
+    return server + " grants the contact pairs " + list(welcome.contacts) + ", expected those asked for: " +
+           list(sent.contacts);
+  }
+  return std::nullopt;
 }
 
-Welcome welcome_for(const ServerOffer& offer) {
-  return Welcome{offer.joint_units, offer.probes, offer.software};
+Welcome welcome_for(const ServerOffer& offer, const Hello& hello) {
+  return Welcome{offer.joint_units, offer.probes, offer.software, hello.contacts};
+}
+
+std::vector<std::size_t> requested_pairs(const Hello& hello, const ServerOffer& offer) {
+  std::vector<std::size_t> index;
+  index.reserve(hello.contacts.size());
+  for (const auto& c : hello.contacts) {
+    const auto it = std::find(offer.contacts.begin(), offer.contacts.end(), c);
+    index.push_back(static_cast<std::size_t>(it - offer.contacts.begin()));
+  }
+  return index;
 }
 
 }  // namespace bondsim::ipc

@@ -15,7 +15,18 @@ namespace bondsim::ipc {
 
 // Every frame starts with these four bytes ("BSIM").
 inline constexpr std::array<std::uint8_t, 4> kMagic{0x42, 0x53, 0x49, 0x4D};
+// The header's version is that of the frame's layout: 1 for every frame of a session
+// without contacts (and for STATE, REJECT, BYE, ERROR always); 2 for the HELLO, WELCOME
+// and PROBE frames of a session whose client asked for contact pairs.  A version-1 peer
+// therefore sees exactly the frames it always did.
 inline constexpr std::uint16_t kProtocolVersion = 1;
+inline constexpr std::uint16_t kContactsVersion = 2;
+inline constexpr std::uint16_t kLatestVersion = kContactsVersion;
+// Contact points of one pair in one PROBE: at least the nearest points (1), at most a
+// manifold of this many.  The bound keeps a garbage count from costing anything.
+inline constexpr std::uint32_t kMaxContactPoints = 16;
+// distance, on_a xyz, on_b xyz, normal xyz: ten f64.
+inline constexpr std::size_t kContactPointBytes = 80;
 // magic(4) version(2) type(2) length(4) sequence(8) time(8)
 inline constexpr std::size_t kHeaderSize = 28;
 // Upper bound of a payload, checked before anything is allocated for it.  The largest
@@ -50,6 +61,9 @@ struct Hello {
   std::vector<std::string> probes;  // probes the client needs; the server must have them all
   std::string token;                // shared secret; empty when the server needs none
   std::string software;             // free text for messages, e.g. "bondsim 0.1.0"
+  // Contact pairs (the scene's Contact statements) whose points every PROBE is to carry,
+  // in this order.  Non-empty makes it a version-2 HELLO.
+  std::vector<std::string> contacts{};
   bool operator==(const Hello&) const = default;
 };
 
@@ -57,6 +71,8 @@ struct Welcome {
   std::vector<std::string> joint_units;  // the joint count is its size
   std::vector<std::string> probes;       // every PROBE lists points in this order
   std::string software;                  // e.g. "bondsim-visual 0.1.0 (abb_irb1600_12.scn)"
+  // The contact pairs granted: exactly the HELLO's, in its order (version 2 when non-empty).
+  std::vector<std::string> contacts{};
   bool operator==(const Welcome&) const = default;
 };
 
@@ -77,11 +93,25 @@ struct Point3 {
   bool operator==(const Point3&) const = default;
 };
 
-// The answer to one STATE: same seq and t, one point per probe of the WELCOME.
+// One contact point of a pair, in the scene's root frame and units (mm).  Plain data:
+// the protocol knows nothing of how the scene computes it.
+struct ContactPoint {
+  double distance = 0.0;  // signed; < 0 when the bodies penetrate
+  Point3 on_a;            // witness point on body A
+  Point3 on_b;            // witness point on body B
+  Point3 normal;          // unit, from A towards B
+  bool operator==(const ContactPoint&) const = default;
+};
+// The points of one pair: 1 (the nearest points) to kMaxContactPoints (a manifold).
+using PairContacts = std::vector<ContactPoint>;
+
+// The answer to one STATE: same seq and t, one point per probe of the WELCOME, then
+// the contacts of each pair of the WELCOME, in its order (none in a version-1 session).
 struct ProbeReply {
   std::uint64_t seq = 0;
   double t = 0.0;
   std::vector<Point3> points;
+  std::vector<PairContacts> contacts{};
   bool operator==(const ProbeReply&) const = default;
 };
 

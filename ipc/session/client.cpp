@@ -97,6 +97,10 @@ struct Client::Impl {
       protocol_violation("a PROBE with " + std::to_string(p.points.size()) + " points",
                          std::to_string(welcome.probes.size()) + " (one per probe of the WELCOME)");
     }
+    if (p.contacts.size() != welcome.contacts.size()) {
+      protocol_violation("a PROBE with " + std::to_string(p.contacts.size()) + " contact pairs",
+                         std::to_string(welcome.contacts.size()) + " (one per contact pair of the WELCOME)");
+    }
     pending.erase(it);
     ready.push_back(std::move(p));
   }
@@ -193,7 +197,7 @@ Client Client::connect(const Endpoint& where, ClientOptions options) {
   const Deadline connect_by = deadline_after(c.options.connect_timeout);
   c.conn = where.kind == Endpoint::Kind::Pipe ? fifo_connect(where.pipe, c.options.fifo_dir, connect_by, c.reactor)
                                               : tcp_connect(where.host_port, connect_by, c.reactor);
-  const Hello hello{c.options.signals, c.options.probes, c.options.token, c.options.software};
+  const Hello hello{c.options.signals, c.options.probes, c.options.token, c.options.software, c.options.contacts};
   c.conn->send(hello, deadline_after(c.options.reply_timeout));
   Message m;
   try {
@@ -237,6 +241,15 @@ std::size_t Client::probe_index(const std::string& name) const {
   const auto it = std::find(p.begin(), p.end(), name);
   if (it == p.end()) throw Error(Error::Kind::Usage, "probe '" + name + "' is not served by " + peer());
   return static_cast<std::size_t>(it - p.begin());
+}
+
+std::size_t Client::contact_index(const std::string& name) const {
+  const auto& c = impl_->welcome.contacts;
+  const auto it = std::find(c.begin(), c.end(), name);
+  if (it == c.end()) {
+    throw Error(Error::Kind::Usage, "contact pair '" + name + "' was not asked for in the HELLO to " + peer());
+  }
+  return static_cast<std::size_t>(it - c.begin());
 }
 
 ProbeReply Client::exchange(std::uint64_t seq, double t, std::span<const double> values) {

@@ -8,6 +8,9 @@
 //   for (auto& r : c.poll_replies()) ...     // ... and take late replies, matched by seq
 //   c.bye();
 //
+// With options.contacts (names of the scene's contact pairs) every reply also carries
+// r.contacts[contact_index("Tip")]: that pair's points at the STATE's pose.
+//
 // Every failure is an ipc::Error with a one-line message naming the peer; after one the
 // client is failed and every later call throws it again (a program that continues
 // without the visualizer simply stops calling it).  Peer death shows as end of stream
@@ -29,6 +32,9 @@ namespace bondsim::ipc {
 struct ClientOptions {
   std::vector<Signal> signals;      // what every STATE carries, one per joint of the server
   std::vector<std::string> probes;  // probes the client needs (the server must have them)
+  // Contact pairs whose points every reply carries, in this order (protocol version 2;
+  // none: a version-1 session, byte for byte).  The server must declare them all.
+  std::vector<std::string> contacts{};
   std::string token;                // TCP: empty = $BONDSIM_TOKEN if set
   std::string software = "bondsim";
   std::chrono::milliseconds connect_timeout{5000};  // for the server to appear
@@ -48,6 +54,9 @@ class Client {
   const Welcome& welcome() const;
   // Index of a probe in every reply's points; throws Error(Usage) for an unknown name.
   std::size_t probe_index(const std::string& name) const;
+  // Index of a contact pair in every reply's contacts; throws Error(Usage) for a pair
+  // the client did not ask for.
+  std::size_t contact_index(const std::string& name) const;
   const std::string& peer() const;
 
   // Lock-step: sends STATE and waits for the PROBE with the same seq (and time).

@@ -36,7 +36,7 @@ struct Server::Impl {
   std::shared_ptr<Reactor> reactor = std::make_shared<Reactor>(Reactor::Stoppable::Yes);
   std::unique_ptr<FifoListener> fifo;
   std::unique_ptr<TcpListener> tcp;
-  Handler handler;
+  ContactHandler handler;
   std::thread thread;
   SessionSummary last;
   std::exception_ptr fatal;
@@ -121,6 +121,10 @@ Server::~Server() {
 }
 
 void Server::start(Handler handler) {
+  start(ContactHandler([h = std::move(handler)](const State& s, std::span<const std::size_t>) { return h(s); }));
+}
+
+void Server::start(ContactHandler handler) {
   if (impl_->thread.joinable()) throw Error(Error::Kind::Usage, "Server::start called twice");
   impl_->handler = std::move(handler);
   impl_->thread = std::thread([this] { impl_->run(); });

@@ -15,6 +15,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -48,7 +49,7 @@ enum class SessionEnd {
   PeerLost,       // end of stream / reset: the client died or left without BYE
   ProtocolError,  // malformed or out-of-order frames
   PeerError,      // the client sent ERROR
-  HandlerFailed,  // the handler threw or returned the wrong number of points
+  HandlerFailed,  // the handler threw or returned the wrong number of points or pairs
   TimedOut,       // no HELLO in time, or idle_timeout passed
   Stopped,        // stop() was called (also when no client ever came)
 };
@@ -70,6 +71,10 @@ class Server {
   // offer (seq and t of the reply are set from the STATE).  An exception it throws is
   // sent to the client as ERROR and ends the session.
   using Handler = std::function<ProbeReply(const State&)>;
+  // A handler for a server that offers contact pairs: also given, for the session, the
+  // index in offer.contacts of each pair the client asked for, in HELLO order; it
+  // returns reply.contacts with one entry (1 to kMaxContactPoints points) per index.
+  using ContactHandler = std::function<ProbeReply(const State&, std::span<const std::size_t> pairs)>;
 
   // Throws Error(Setup) if the endpoint cannot be created (see fifo_claim.h, tcp_listener.h).
   static std::unique_ptr<Server> on_pipe(const std::string& name, ServerOptions options);
@@ -79,6 +84,7 @@ class Server {
   Server& operator=(const Server&) = delete;
 
   void start(Handler handler);
+  void start(ContactHandler handler);
   // Until the listener ends: after one session, or after stop() with `persist`.  Returns
   // the last session's summary; rethrows an error that ended the listener itself.
   SessionSummary wait();

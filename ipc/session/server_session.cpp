@@ -1,9 +1,13 @@
 #include "ipc/session/server_session.h"
 
 #include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "ipc/protocol/encode.h"
 #include "ipc/protocol/error.h"
+#include "ipc/protocol/handshake.h"
 #include "ipc/transport/connection.h"
 
 namespace bondsim::ipc {
@@ -26,7 +30,7 @@ void try_send(Connection& c, const Message& m) {
 
 class Session {
  public:
-  Session(Connection& c, const ServerOptions& o, const Server::Handler& h,
+  Session(Connection& c, const ServerOptions& o, const Server::ContactHandler& h,
           const std::function<void(const std::string&)>& report)
       : c_(c), o_(o), handler_(h), report_(report) {}
 
@@ -95,14 +99,16 @@ class Session {
       return false;
     }
     signals_ = hello->signals.size();
+    pairs_ = requested_pairs(*hello, o_.offer);
     try {
-      c_.send(welcome_for(o_.offer), deadline_after(o_.handshake_timeout));
+      c_.send(welcome_for(o_.offer, *hello), deadline_after(o_.handshake_timeout));
     } catch (const Error& e) {
       fail_on(e, "while sending WELCOME");
       return false;
     }
     report_("serving " + c_.peer() + software(*hello) + ": " + std::to_string(signals_) + " signals in, " +
-            std::to_string(o_.offer.probes.size()) + " probes out");
+            std::to_string(o_.offer.probes.size()) + " probes out" +
+            (pairs_.empty() ? std::string() : ", " + std::to_string(pairs_.size()) + " contact pairs"));
     return true;
   }
 
@@ -119,7 +125,7 @@ class Session {
     }
     ProbeReply reply;
     try {
-      reply = handler_(st);
+      reply = handler_(st, pairs_);
     } catch (const std::exception& e) {
       const std::string text = "the visualizer failed on STATE " + at_text(st.seq, st.t) + ": " + e.what();
       try_send(c_, ErrorReport{st.seq, text});
@@ -134,12 +140,21 @@ class Session {
       end(SessionEnd::HandlerFailed, text);
       return false;
     }
+    if (auto why = contacts_mismatch(reply.contacts)) {
+      const std::string text =
+          "the visualizer computed " + *why + " for STATE " + at_text(st.seq, st.t) + ", expected " +
+          std::to_string(pairs_.size()) + " contact pairs (those of HELLO) of 1 to " +
+          std::to_string(kMaxContactPoints) + " points each";
+      try_send(c_, ErrorReport{st.seq, text});
+      end(SessionEnd::HandlerFailed, text);
+      return false;
+    }
     // The reply carries the STATE's own stamp, whatever the handler put there.
     reply.seq = st.seq;
     reply.t = st.t;
     try {
       frame_.clear();
-      encode_probe(reply.seq, reply.t, reply.points, frame_);
+      encode_probe(reply.seq, reply.t, reply.points, reply.contacts, frame_);
       c_.send_bytes(frame_, deadline_after(o_.handshake_timeout));
     } catch (const Error& e) {
       fail_on(e, "while answering STATE " + at_text(st.seq, st.t));
@@ -149,6 +164,17 @@ class Session {
     s_.last_seq = st.seq;
     s_.last_t = st.t;
     return true;
+  }
+
+  // What is wrong with a handler's contacts, or nullopt.
+  std::optional<std::string> contacts_mismatch(const std::vector<PairContacts>& contacts) const {
+    if (contacts.size() != pairs_.size()) return std::to_string(contacts.size()) + " contact pairs";
+    for (std::size_t i = 0; i < contacts.size(); ++i) {
+      if (contacts[i].empty() || contacts[i].size() > kMaxContactPoints) {
+        return std::to_string(contacts[i].size()) + " points for contact pair '" + o_.offer.contacts[pairs_[i]] + "'";
+      }
+    }
+    return std::nullopt;
   }
 
   SessionSummary protocol_error(const std::string& found, const std::string& expected) {
@@ -188,9 +214,10 @@ class Session {
 
   Connection& c_;
   const ServerOptions& o_;
-  const Server::Handler& handler_;
+  const Server::ContactHandler& handler_;
   const std::function<void(const std::string&)>& report_;
   std::size_t signals_ = 0;
+  std::vector<std::size_t> pairs_;   // the session's contact pairs, indices into offer.contacts
   std::vector<std::uint8_t> frame_;  // reused for every PROBE
   State state_;                      // reused for every STATE
   SessionSummary s_;
@@ -198,7 +225,8 @@ class Session {
 
 }  // namespace
 
-SessionSummary serve_session(Connection& connection, const ServerOptions& options, const Server::Handler& handler,
+SessionSummary serve_session(Connection& connection, const ServerOptions& options,
+                             const Server::ContactHandler& handler,
                              const std::function<void(const std::string&)>& report) {
   Session session(connection, options, handler, report);
   SessionSummary s = session.run();

@@ -11,7 +11,7 @@ namespace bondsim::ipc {
 
 class Connection;
 
-SessionSummary serve_session(Connection& connection, const ServerOptions& options, const Server::Handler& handler,
+SessionSummary serve_session(Connection& connection, const ServerOptions& options, const Server::ContactHandler& handler,
                              const std::function<void(const std::string&)>& report);
 
 }  // namespace bondsim::ipc

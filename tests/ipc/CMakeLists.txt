@@ -5,6 +5,7 @@ add_executable(ipc_protocol_tests
   protocol_malformed_test.cpp
   protocol_fuzz_test.cpp
   protocol_golden_test.cpp
+  protocol_contacts_test.cpp
   handshake_test.cpp
   address_test.cpp
 )

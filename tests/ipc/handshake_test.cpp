@@ -89,5 +89,51 @@ TEST(Handshake, ClientChecksTheWelcome) {
   EXPECT_EQ(check_welcome(w, h), "probe 'Point1' is not served by 'ABB_IRB1600_12', expected one of: Other");
 }
 
+ServerOffer robot_with_contacts() {
+  ServerOffer o = robot();
+  o.contacts = {"Tip", "Gripper", "Base"};
+  return o;
+}
+
+TEST(Handshake, ContactPairsAreGrantedInHelloOrder) {
+  Hello h = six_angles();
+  h.contacts = {"Base", "Tip"};
+  const ServerOffer o = robot_with_contacts();
+  EXPECT_EQ(check_hello(h, o), std::nullopt);
+  EXPECT_EQ(requested_pairs(h, o), (std::vector<std::size_t>{2, 0}));
+  const Welcome w = welcome_for(o, h);
+  EXPECT_EQ(w.contacts, h.contacts);
+  EXPECT_EQ(check_welcome(w, h), std::nullopt);
+  // A client that asks for none gets the version-1 WELCOME it always got.
+  EXPECT_EQ(welcome_for(o, six_angles()), welcome_for(robot()));
+  EXPECT_TRUE(requested_pairs(six_angles(), o).empty());
+}
+
+TEST(Handshake, UnknownContactPairIsNamed) {
+  Hello h = six_angles();
+  h.contacts = {"Tip", "Tap"};
+  EXPECT_EQ(check_hello(h, robot_with_contacts()),
+            "contact pair 'Tap' is not declared by 'ABB_IRB1600_12', expected one of: Tip, Gripper, Base");
+  EXPECT_EQ(check_hello(h, robot()),
+            "contact pair 'Tip' is not declared by 'ABB_IRB1600_12', expected one of: (none)");
+  h.contacts = {"Tip", "Tip"};
+  EXPECT_EQ(check_hello(h, robot_with_contacts()), "contact pair 'Tip' is asked for twice");
+  // Signals and probes are checked first, as before.
+  h.signals.pop_back();
+  EXPECT_NE(check_hello(h, robot_with_contacts())->find("signals"), std::string::npos);
+}
+
+TEST(Handshake, ClientChecksTheGrantedPairs) {
+  Hello h = six_angles();
+  h.contacts = {"Tip", "Base"};
+  Welcome w = welcome_for(robot_with_contacts(), h);
+  w.contacts = {"Base", "Tip"};
+  EXPECT_EQ(check_welcome(w, h),
+            "'ABB_IRB1600_12' grants the contact pairs Base, Tip, expected those asked for: Tip, Base");
+  w.contacts.clear();  // a version-1 server's WELCOME
+  EXPECT_EQ(check_welcome(w, h),
+            "'ABB_IRB1600_12' grants the contact pairs (none), expected those asked for: Tip, Base");
+}
+
 }  // namespace
 }  // namespace bondsim::ipc

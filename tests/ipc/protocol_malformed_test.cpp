@@ -57,7 +57,10 @@ TEST(ProtocolMalformed, OffsetCountsPrecedingFrames) {
 TEST(ProtocolMalformed, WrongVersion) {
   Bytes b = encode(Bye{1});
   b[4] = 2;
-  EXPECT_EQ(error_of(b), "byte 4: error: protocol version 2, expected version 1");
+  EXPECT_EQ(error_of(b), "byte 4: error: a BYE of protocol version 2, expected version 1 (only HELLO, WELCOME and "
+                         "PROBE have a version-2 layout)");
+  b[4] = 0;
+  EXPECT_EQ(error_of(b), "byte 4: error: protocol version 0, expected version 1 or 2");
 }
 
 TEST(ProtocolMalformed, UnknownType) {
