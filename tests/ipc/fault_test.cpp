@@ -168,7 +168,7 @@ TEST_P(Fault, WrongMagicAndVersionFromTheServer) {
     Client c = Client::connect(endpoint(), client_options());
     const Thrown t = thrown_by([&] { c.exchange(1, 0.0, fake_joints(1, 6)); });
     EXPECT_EQ(t.kind, Error::Kind::Malformed) << t.text;
-    EXPECT_NE(t.text.find(std::string(b) == "bad-magic" ? "expected the magic" : "protocol version 9, expected version 1"),
+    EXPECT_NE(t.text.find(std::string(b) == "bad-magic" ? "expected the magic" : "protocol version 9, expected version 1 or 2"),
               std::string::npos)
         << t.text;
   }
@@ -203,7 +203,7 @@ TEST_P(Fault, MalformedFramesFromAClient) {
   const BadClientCase cases[] = {
       {"garbage", SessionEnd::ProtocolError, "frame starting with 47 45 54 20 ('GET ')", "got REJECT: "},
       {"bad-magic", SessionEnd::ProtocolError, "frame starting with 42 53 49 58 ('BSIX')", "got REJECT: "},
-      {"bad-version", SessionEnd::ProtocolError, "protocol version 2, expected version 1", "got REJECT: "},
+      {"bad-version", SessionEnd::ProtocolError, "protocol version 9, expected version 1 or 2", "got REJECT: "},
       {"huge-length", SessionEnd::ProtocolError, "HELLO payload length 4294967280", "got REJECT: "},
       {"truncate", SessionEnd::PeerLost, "end of stream after", ""},
       {"late-garbage", SessionEnd::ProtocolError, "frame starting with 47 45 54 20", "got ERROR: "},

@@ -162,7 +162,7 @@ int raw_client(const Options& o) {
   } else if (b == "bad-magic") {
     f[3] = 'X';
   } else if (b == "bad-version") {
-    f[4] = 2;
+    f[4] = 9;
   } else if (b == "huge-length") {
     f[8] = 0xF0, f[9] = 0xFF, f[10] = 0xFF, f[11] = 0xFF;
     f.resize(ipc::kHeaderSize);
