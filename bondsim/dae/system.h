@@ -62,6 +62,9 @@ struct IpcSpec {
   };
   std::vector<Send> sends;
   std::vector<std::uint32_t> receives;  // indices into System::inputs, in protocol order
+  // Contact pairs asked for (`receive contact NAME;`), in order; their signals
+  // (contact_signals.h) are among `receives`.
+  std::vector<std::string> contacts;
   double interval = 0.0;      // exchange interval, s (0: every output interval)
   std::string server;         // "" = this computer over named pipes; "HOST:PORT" = TCP
   SourceLoc where;

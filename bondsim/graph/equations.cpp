@@ -4,6 +4,7 @@
 // run defaults).
 #include <cmath>
 
+#include "bondsim/dae/contact_signals.h"
 #include "bondsim/dae/diagnostic.h"
 #include "bondsim/graph/elaborator.h"
 
@@ -281,6 +282,20 @@ void Elaborator::ipc_block(Instance& inst, const Stmt& s) {
       if (!columns_.insert(r.name).second)
         throw ModelError(r.loc, "found received " + r.name + " that is also a result column, expected unique names");
       sys_.outputs.push_back({r.name, sys_.pool.input(i), r.loc});
+    }
+  }
+  for (const lang::Arg& c : s.contacts) {
+    spec.contacts.push_back(c.name);
+    for (std::string_view suffix : dae::kContactSignalSuffixes) {
+      const std::string name = c.name + std::string(suffix);
+      for (std::uint32_t i = 0; i < sys_.inputs.size(); ++i) {
+        if (sys_.inputs[i].name != name) continue;
+        spec.receives.push_back(i);
+        if (!columns_.insert(name).second)
+          throw ModelError(c.loc, "found received " + name + " (of contact " + c.name +
+                                      ") that is also a result column, expected unique names");
+        sys_.outputs.push_back({name, sys_.pool.input(i), c.loc});
+      }
     }
   }
   sys_.ipc = std::move(spec);

@@ -2,6 +2,7 @@
 // their bodies (elements, junctions, ports, signals, variables).
 #include <cstdio>
 
+#include "bondsim/dae/contact_signals.h"
 #include "bondsim/dae/diagnostic.h"
 #include "bondsim/graph/elaborator.h"
 #include "bondsim/lang/parser.h"
@@ -478,21 +479,31 @@ void Elaborator::declare_receives(Instance& inst, const Stmt& s) {
     throw ModelError(s.loc, "found a second ipc block, expected one per model",
                      {"first ipc block at " + loc_text(*ipc_at_)});
   ipc_at_ = s.loc;
-  for (const lang::Arg& r : s.receives) {
+  auto declare = [&](const std::string& name, const dae::SourceLoc& loc, double initial) {
     for (const auto& in : sys_.inputs)
-      if (in.name == r.name)
-        throw ModelError(r.loc, "found a second receive '" + r.name + "', expected unique names");
+      if (in.name == name) throw ModelError(loc, "found a second receive '" + name + "', expected unique names");
     dae::Input in;
-    in.name = r.name;
-    in.where = r.loc;
-    if (r.value) in.initial = eval_number(*r.value, inst, "the initial value of received " + r.name);
+    in.name = name;
+    in.where = loc;
+    in.initial = initial;
     const auto idx = static_cast<std::uint32_t>(sys_.inputs.size());
     sys_.inputs.push_back(std::move(in));
     Symbol sym;
     sym.kind = Symbol::Kind::Receive;
-    sym.loc = r.loc;
+    sym.loc = loc;
     sym.value = Value::scalar(sys_.pool.input(idx));
-    declare_symbol(inst, r.name, std::move(sym));
+    declare_symbol(inst, name, std::move(sym));
+  };
+  for (const lang::Arg& r : s.receives)
+    declare(r.name, r.loc, r.value ? eval_number(*r.value, inst, "the initial value of received " + r.name) : 0.0);
+  for (std::size_t i = 0; i < s.contacts.size(); ++i) {
+    const lang::Arg& c = s.contacts[i];
+    for (std::size_t j = 0; j < i; ++j)
+      if (s.contacts[j].name == c.name)
+        throw ModelError(c.loc, "found a second receive contact '" + c.name + "', expected unique pair names",
+                         {"first at " + loc_text(s.contacts[j].loc)});
+    // The signals hold 0 until the first reply, as a receive without an initial value.
+    for (std::string_view suffix : dae::kContactSignalSuffixes) declare(c.name + std::string(suffix), c.loc, 0.0);
   }
 }
 

@@ -104,6 +104,7 @@ struct Stmt {
   std::vector<SourceLoc> arrow_locs; // Bond: where each arrow is
   std::vector<Arg> sends;            // Ipc
   std::vector<Arg> receives;         // Ipc (value optional: the initial value)
+  std::vector<Arg> contacts;         // Ipc: `receive contact NAME;`, the pair names (no value)
 };
 
 struct ComponentDef {

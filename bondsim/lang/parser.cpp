@@ -315,6 +315,13 @@ class Parser {
         expect(Tok::Assign, "'=' and the sent value");
         a.value = expr();
         s.sends.push_back(std::move(a));
+      } else if (is_word("receive") && is_word("contact", 1) && peek(2).kind == Tok::Ident) {
+        next();
+        next();
+        Arg a;
+        a.loc = peek().loc;
+        a.name = ident("the name of a contact pair").text;
+        s.contacts.push_back(std::move(a));
       } else if (is_word("receive")) {
         next();
         Arg a;

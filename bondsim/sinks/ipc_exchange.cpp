@@ -6,6 +6,7 @@
 #include <iostream>
 #include <limits>
 
+#include "bondsim/dae/contact_signals.h"
 #include "ipc/protocol/error.h"
 
 namespace bondsim::sinks {
@@ -21,6 +22,17 @@ std::string seconds(double t) {
 }
 
 using Clock = std::chrono::steady_clock;
+
+// Signal k of contact_signals.h from a pair's points (the client checked there is at least one).
+double contact_signal_value(const ipc::PairContacts& pair, int k) {
+  if (static_cast<std::size_t>(k) == dae::kContactPointCountSignal) return static_cast<double>(pair.size());
+  const ipc::ContactPoint& c = pair.front();
+  const ipc::Point3* points[] = {&c.on_a, &c.on_b, &c.normal};
+  if (k == 0) return c.distance;
+  const ipc::Point3& p = *points[(k - 1) / 3];
+  const int axis = (k - 1) % 3;
+  return axis == 0 ? p.x : (axis == 1 ? p.y : p.z);
+}
 
 }  // namespace
 
@@ -47,6 +59,7 @@ void IpcExchange::connect() {
   ipc::ClientOptions options;
   options.signals = layout_.signals;
   options.probes = layout_.probes;
+  options.contacts = layout_.contacts;
   options.reply_timeout = settings_.reply_timeout;
   options.window = settings_.window;
   options.software = "bondsim (" + std::string(settings_.mode == ExchangeMode::LockStep ? "lock-step" : "streaming") + ")";
@@ -74,6 +87,7 @@ void IpcExchange::connect() {
     }
   }
   for (const std::string& p : layout_.probes) probe_slot_.push_back(client_->probe_index(p));
+  for (const std::string& c : layout_.contacts) contact_slot_.push_back(client_->contact_index(c));
   peer_ = client_->peer();
 }
 
@@ -100,6 +114,10 @@ void IpcExchange::take(const ipc::ProbeReply& reply) {
   e->values.resize(layout_.receives.size());
   for (std::size_t i = 0; i < layout_.receives.size(); ++i) {
     const IpcLayout::Receive& r = layout_.receives[i];
+    if (r.contact) {
+      e->values[i] = contact_signal_value(reply.contacts[contact_slot_[r.probe]], r.axis);
+      continue;
+    }
     const ipc::Point3& p = reply.points[probe_slot_[r.probe]];
     e->values[i] = r.axis == 0 ? p.x : (r.axis == 1 ? p.y : p.z);
   }

@@ -119,6 +119,7 @@ class IpcExchange : public solve::InputExchange {
   bool restart_on_change_ = false;  // the equations read a received input
   std::optional<ipc::Client> client_;
   std::vector<std::size_t> probe_slot_;  // layout probe -> index in the server's PROBE
+  std::vector<std::size_t> contact_slot_;  // layout contact pair -> index in the PROBE's contacts
   std::string peer_;
   std::uint64_t seq_ = 0;
   double last_t_ = 0.0;

@@ -1,6 +1,10 @@
 #include "bondsim/sinks/ipc_layout.h"
 
 #include <algorithm>
+#include <optional>
+#include <utility>
+
+#include "bondsim/dae/contact_signals.h"
 
 #include "bondsim/dae/diagnostic.h"
 
@@ -10,6 +14,20 @@ namespace {
 
 bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// (pair index, signal index) when `name` is a signal of one of the contact pairs.
+std::optional<std::pair<std::size_t, int>> contact_signal(const std::string& name,
+                                                          const std::vector<std::string>& contacts) {
+  for (std::size_t p = 0; p < contacts.size(); ++p) {
+    for (std::size_t k = 0; k < dae::kContactSignalSuffixes.size(); ++k) {
+      const std::string_view suffix = dae::kContactSignalSuffixes[k];
+      if (name.size() == contacts[p].size() + suffix.size() && name.starts_with(contacts[p]) &&
+          ends_with(name, std::string(suffix)))
+        return std::pair{p, static_cast<int>(k)};
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -25,9 +43,14 @@ IpcLayout ipc_layout(const dae::IndexOneDae& model) {
                                             "or x1_mm (prismatic)");
     out.signals.push_back({send.name, send.name.substr(cut + 1)});
   }
+  out.contacts = spec.contacts;
   static const char* const kAxes[] = {"_x_mm", "_y_mm", "_z_mm"};
   for (std::uint32_t input : spec.receives) {
     const dae::Input& in = model.inputs[input];
+    if (auto c = contact_signal(in.name, spec.contacts)) {
+      out.receives.push_back({input, c->first, c->second, true});
+      continue;
+    }
     int axis = -1;
     for (int a = 0; a < 3; ++a)
       if (ends_with(in.name, kAxes[a]) && in.name.size() > 5) axis = a;

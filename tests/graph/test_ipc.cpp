@@ -99,4 +99,62 @@ TEST(Ipc, ReceivedNameMustNotBeAColumnAlready) {
   }
 }
 
+TEST(Ipc, ReceiveContactDeclaresThePairsSignalsAndColumns) {
+  const auto lm = load_model_text(R"(
+model m {
+  state x = 0;
+  equation der(x) = 1;
+  ipc ring {
+    send x1_mm = 1000 * x;
+    receive Point1_x_mm;
+    receive contact Tip;
+  }
+  output gap_mm = Tip_d_mm - 1;
+}
+)", "m.bgm", {});
+  const auto& s = lm.system;
+  ASSERT_TRUE(s.ipc.has_value());
+  EXPECT_EQ(s.ipc->contacts, std::vector<std::string>{"Tip"});
+  const std::vector<std::string> names{"Point1_x_mm", "Tip_d_mm", "Tip_ax_mm", "Tip_ay_mm", "Tip_az_mm", "Tip_bx_mm",
+                                       "Tip_by_mm", "Tip_bz_mm", "Tip_nx", "Tip_ny", "Tip_nz", "Tip_points"};
+  ASSERT_EQ(s.inputs.size(), names.size());
+  ASSERT_EQ(s.ipc->receives.size(), names.size());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    EXPECT_EQ(s.inputs[s.ipc->receives[i]].name, names[i]);
+    EXPECT_EQ(s.inputs[i].initial, 0.0);
+    EXPECT_EQ(s.inputs[i].where.line, i == 0 ? 7 : 8);
+    // Each received signal is a result column of its name, in statement order.
+    EXPECT_EQ(s.outputs[i].column, names[i]);
+  }
+  EXPECT_EQ(s.inputs[1].where.column, 21) << "located at the pair's name";
+  // The signals are inputs usable in expressions, like any received signal.
+  Point p;
+  p.y = {{"x", 0}};
+  p.inputs.assign(names.size(), 0.0);
+  p.inputs[1] = 12.5;
+  EXPECT_DOUBLE_EQ(output_at(s, "gap_mm", p), 11.5);
+}
+
+TEST(Ipc, ReceiveContactErrors) {
+  const auto error_of = [](const std::string& text) -> std::string {
+    try {
+      load_model_text(text, "m.bgm", {});
+    } catch (const bondsim::dae::ModelError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_NE(error_of("model m {\n  ipc { receive contact Tip; receive contact Tip; }\n}")
+                .find("m.bgm:2:46: error: found a second receive contact 'Tip', expected unique pair names"),
+            std::string::npos);
+  EXPECT_NE(error_of("model m {\n  ipc { receive Tip_nx; receive contact Tip; }\n}")
+                .find("m.bgm:2:41: error: found a second receive 'Tip_nx', expected unique names"),
+            std::string::npos);
+  EXPECT_NE(error_of("model m {\n  ipc { receive contact Tip = 1; }\n}").find("m.bgm:2:29: error: found '='"),
+            std::string::npos)
+      << error_of("model m {\n  ipc { receive contact Tip = 1; }\n}");
+  // `contact` alone is still a plain received name.
+  EXPECT_EQ(error_of("model m {\n  ipc { receive contact; }\n}"), "no error");
+}
+
 }  // namespace
