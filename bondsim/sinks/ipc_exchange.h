@@ -1,8 +1,9 @@
 #pragma once
 // The IPC component's runtime in the dynamics (the paper's ring): at every exchange time
 // the solver hands it the values the model sends (solve/observer.h, InputExchange); it
-// sends them to the visualizer as STATE and writes the probe coordinates that come back
-// into the model's received inputs.  docs/cosimulation.md describes the whole.
+// sends them to the visualizer as STATE and writes the probe coordinates (and the first
+// point of each contact pair asked for, ipc_layout.h) that come back into the model's
+// received inputs.  docs/cosimulation.md describes the whole.
 //
 //  - Lock-step (default): each STATE waits for its own PROBE, so the values of the row
 //    at time t are the visualizer's answer to the joint values at t: no time shift.
