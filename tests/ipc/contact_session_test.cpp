@@ -164,6 +164,22 @@ TEST_P(ContactSession, HandlerAnsweringTheWrongPairsEndsTheSession) {
   EXPECT_EQ(end->end, SessionEnd::HandlerFailed) << end->message;
 }
 
+TEST_P(ContactSession, ClientRefusesAProbeWithoutThePairs) {
+  // A server process that grants the pair, answers two STATEs with it, then sends a
+  // version-1 PROBE.
+  auto server = spawn_server({"--behaviour", "no-contacts", "--after", "2"});
+  ClientOptions o = client_options();
+  o.contacts = {"Tip"};
+  Client c = Client::connect(endpoint(), o);
+  EXPECT_EQ(c.exchange(1, fake_time(1), fake_joints(1, 6)).contacts.size(), 1u);
+  EXPECT_EQ(c.exchange(2, fake_time(2), fake_joints(2, 6)).contacts.size(), 1u);
+  const std::string text =
+      error_text([&] { c.exchange(3, fake_time(3), fake_joints(3, 6)); }, Error::Kind::Malformed);
+  EXPECT_NE(text.find("a PROBE with 0 contact pairs, expected 1 (one per contact pair of the WELCOME)"),
+            std::string::npos)
+      << text;
+}
+
 INSTANTIATE_TEST_SUITE_P(Transports, ContactSession, ::testing::Values(false, true), transport_name);
 
 }  // namespace

@@ -33,6 +33,7 @@ Message random_message(std::mt19937_64& rng) {
       for (int i = small(rng); i > 0; --i) h.probes.push_back(word());
       h.token = word();
       h.software = word();
+      for (int i = small(rng) - 4; i > 0; --i) h.contacts.push_back(word());  // version 2 in 4 of 9
       return h;
     }
     case 2: {
@@ -40,6 +41,7 @@ Message random_message(std::mt19937_64& rng) {
       for (int i = small(rng); i > 0; --i) w.joint_units.push_back(word());
       for (int i = small(rng); i > 0; --i) w.probes.push_back(word());
       w.software = word();
+      for (int i = small(rng) - 4; i > 0; --i) w.contacts.push_back(word());
       return w;
     }
     case 3: return Reject{word()};
@@ -51,6 +53,14 @@ Message random_message(std::mt19937_64& rng) {
     case 5: {
       ProbeReply p{seq, val(rng), {}};
       for (int i = small(rng); i > 0; --i) p.points.push_back({val(rng), val(rng), val(rng)});
+      for (int i = small(rng) - 5; i > 0; --i) {
+        PairContacts pair;
+        for (int k = 1 + small(rng) % 4; k > 0; --k) {
+          pair.push_back({val(rng), {val(rng), val(rng), val(rng)}, {val(rng), val(rng), val(rng)},
+                          {val(rng), val(rng), val(rng)}});
+        }
+        p.contacts.push_back(std::move(pair));
+      }
       return p;
     }
     case 6: return Bye{seq};
@@ -104,9 +114,9 @@ TEST(ProtocolFuzz, RandomBytes) {
   for (int i = 0; i < 5000; ++i) {
     Bytes b(len(rng));
     for (auto& x : b) x = static_cast<std::uint8_t>(byte(rng));
-    // Half the cases start with a valid magic and version, so the deeper checks run.
+    // Half the cases start with a valid magic and version (1 or 2), so the deeper checks run.
     if (i % 2 == 0 && b.size() >= 6) {
-      b[0] = 'B', b[1] = 'S', b[2] = 'I', b[3] = 'M', b[4] = 1, b[5] = 0;
+      b[0] = 'B', b[1] = 'S', b[2] = 'I', b[3] = 'M', b[4] = static_cast<std::uint8_t>(1 + (i / 2) % 2), b[5] = 0;
     }
     check_stream(b, rng, out);
     if (HasFatalFailure()) return;

@@ -55,8 +55,11 @@ ipc::ServerOffer offer(const Options& o) {
   return {std::vector<std::string>(o.joints, "rad"), o.probes, o.token, "fake visualizer"};
 }
 
-std::vector<std::uint8_t> probe_frame(const ipc::State& s, std::size_t probes) {
-  return ipc::encode(fake_probes(s, probes));
+// With one (zero) contact point for each of `pairs` contact pairs.
+std::vector<std::uint8_t> probe_frame(const ipc::State& s, std::size_t probes, std::size_t pairs = 0) {
+  ipc::ProbeReply r = fake_probes(s, probes);
+  r.contacts.assign(pairs, ipc::PairContacts{ipc::ContactPoint{}});
+  return ipc::encode(r);
 }
 
 // A server that follows the protocol for `after` STATEs, then misbehaves.
@@ -71,8 +74,10 @@ int raw_server(const Options& o) {
   }
   say("listening " + std::to_string(tcp ? tcp->port() : 0));
   auto c = fifo ? fifo->accept(ipc::kNoDeadline) : tcp->accept(ipc::kNoDeadline);
-  c->receive(ipc::kNoDeadline);  // HELLO: accepted whatever it says
-  ipc::Welcome w = ipc::welcome_for(offer(o));
+  const ipc::Message hello = c->receive(ipc::kNoDeadline);  // accepted whatever it says
+  const auto* h = std::get_if<ipc::Hello>(&hello);
+  const std::size_t pairs = h ? h->contacts.size() : 0;
+  ipc::Welcome w = ipc::welcome_for(offer(o), h ? *h : ipc::Hello{});
   if (o.behaviour == "bad-welcome") w.joint_units.assign(o.joints, "mm");
   c->send(w, ipc::kNoDeadline);
   if (o.behaviour == "bad-welcome") {
@@ -85,10 +90,10 @@ int raw_server(const Options& o) {
     const auto* s = std::get_if<ipc::State>(&m);
     if (s == nullptr) return 0;
     if (n < o.after) {
-      c->send_bytes(probe_frame(*s, o.probes.size()), ipc::kNoDeadline);
+      c->send_bytes(probe_frame(*s, o.probes.size(), pairs), ipc::kNoDeadline);
       continue;
     }
-    std::vector<std::uint8_t> f = probe_frame(*s, o.probes.size());
+    std::vector<std::uint8_t> f = probe_frame(*s, o.probes.size(), pairs);
     const std::string& b = o.behaviour;
     if (b == "silent") {
       sleep_forever();
@@ -109,6 +114,8 @@ int raw_server(const Options& o) {
       ipc::ProbeReply r = fake_probes(*s, o.probes.size());
       r.seq += 1;
       f = ipc::encode(r);
+    } else if (b == "no-contacts") {
+      f = probe_frame(*s, o.probes.size());  // a version-1 PROBE in a session with pairs
     } else if (b == "wrong-time") {
       ipc::ProbeReply r = fake_probes(*s, o.probes.size());
       r.t += 1.0;
