@@ -73,7 +73,7 @@ int serve(const ServeCommandOptions& o) {
   server_options.on_session_end = [&](const ipc::SessionSummary& s) { last_ok = service.end_session(s); };
   std::unique_ptr<ipc::Server> server = o.pipe.empty() ? ipc::Server::on_tcp(o.listen, std::move(server_options))
                                                        : ipc::Server::on_pipe(o.pipe, std::move(server_options));
-  server->start([&](const ipc::State& s) { return service.answer(s); });
+  server->start([&](const ipc::State& s, std::span<const std::size_t> pairs) { return service.answer(s, pairs); });
   // A machine-readable line for scripts and tests: the server accepts clients from now on.
   std::cout << "ready " << (o.pipe.empty() ? "tcp " + std::to_string(server->port()) : "pipe " + o.pipe)
             << std::endl;

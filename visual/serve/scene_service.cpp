@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "visual/render/sequence/frame_sequence.h"
+#include "visual/serve/contact_answer.h"
 
 namespace bondsim::visual {
 
@@ -24,6 +25,7 @@ SceneService::SceneService(const Scene& scene, ServeSettings settings)
     (void)check;
     pipeline_ = std::make_unique<FramePipeline>(scene_, settings_.pipeline);
   }
+  if (!scene_.contacts.empty()) contacts_ = std::make_unique<SceneContacts>(scene_);
   pose_ = Pose::Zero(static_cast<Eigen::Index>(scene_.joints.size()));
 }
 
@@ -33,6 +35,7 @@ ipc::ServerOffer SceneService::offer(const std::string& token) const {
   ipc::ServerOffer o;
   for (const Joint& j : scene_.joints) o.joint_units.push_back(joint_unit(j));
   for (const Probe& p : scene_.probes) o.probes.push_back(p.name);
+  for (const ContactPair& c : scene_.contacts) o.contacts.push_back(c.name);
   o.token = token;
   o.software = "bondsim-visual (" + std::filesystem::path(scene_.source_file).filename().string() + ", " +
                scene_.system_name + ")";
@@ -59,7 +62,7 @@ void SceneService::begin_session() {
   }
 }
 
-ipc::ProbeReply SceneService::answer(const ipc::State& state) {
+ipc::ProbeReply SceneService::answer(const ipc::State& state, std::span<const std::size_t> pairs) {
   if (!in_session_) begin_session();
   for (std::size_t j = 0; j < state.values.size(); ++j) pose_[static_cast<Eigen::Index>(j)] = state.values[j];
   const std::vector<Eigen::Isometry3d> frames = body_frames(scene_, pose_);
@@ -68,6 +71,11 @@ ipc::ProbeReply SceneService::answer(const ipc::State& state) {
   for (const Probe& p : scene_.probes) {
     const Eigen::Vector3d x = probe_coordinates(frames, p);
     reply.points.push_back({x.x(), x.y(), x.z()});
+  }
+  if (!pairs.empty()) {
+    // The handshake grants only the scene's own pairs; this guards a hand-made offer.
+    if (!contacts_) throw std::logic_error("contact pairs asked for in a scene without Contact statements");
+    answer_contacts(*contacts_, pairs, pose_, reply.contacts);
   }
   // A joint beyond its limit is still drawn and probed; said once per joint and session.
   for (const std::string& v : limit_violations(scene_, pose_)) {

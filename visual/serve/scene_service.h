@@ -1,7 +1,8 @@
 #pragma once
 // The visualizer's side of a co-simulation, without the transport: what it offers in the
-// handshake (one unit per joint, its probe names), the answer to each STATE (the probes
-// at those joint values, by the scene's kinematics), the frames due (frame_schedule.h,
+// handshake (one unit per joint, its probe names, its contact pairs), the answer to each
+// STATE (the probes at those joint values, by the scene's kinematics, and the contact
+// points of the pairs the client asked for, contact_answer.h), the frames due (frame_schedule.h,
 // rendered by frame_pipeline.h) and what it says when a session ends.  `serve` plugs it
 // into an ipc::Server; the answer runs on the server's session thread.
 //
@@ -17,6 +18,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,7 @@
 #include "ipc/session/server.h"
 #include "visual/scene/kinematics.h"
 #include "visual/scene/scene.h"
+#include "visual/scene/scene_contacts.h"
 #include "visual/serve/frame_pipeline.h"
 #include "visual/serve/frame_schedule.h"
 
@@ -39,7 +42,8 @@ struct ServeSettings {
 
 class SceneService {
  public:
-  // Starts the frame pipeline if frames are asked for (throws if it cannot render).
+  // Starts the frame pipeline if frames are asked for (throws if it cannot render) and
+  // builds the contact queries if the scene has contact pairs.
   SceneService(const Scene& scene, ServeSettings settings);
   ~SceneService();
 
@@ -47,7 +51,9 @@ class SceneService {
   // On the session thread: the PROBE for one STATE; schedules the frames it makes due.
   // Throws (the server then sends ERROR) if a frame cannot be rendered or written, or
   // if the state's time goes back.
-  ipc::ProbeReply answer(const ipc::State& state);
+  // `pairs`: the contact pairs the session's client asked for (indices into
+  // scene.contacts, in its HELLO's order); their points follow the probes.
+  ipc::ProbeReply answer(const ipc::State& state, std::span<const std::size_t> pairs = {});
   // After a session: waits for its frames, reports, and returns whether it ended well
   // (BYE and every frame written).  Never throws.
   bool end_session(const ipc::SessionSummary& summary);
@@ -62,6 +68,7 @@ class SceneService {
   const Scene& scene_;
   ServeSettings settings_;
   std::unique_ptr<FramePipeline> pipeline_;
+  std::unique_ptr<SceneContacts> contacts_;  // null without contact pairs
   std::size_t sessions_ = 0;  // sessions begun
   bool in_session_ = false;
   std::optional<FrameSchedule> schedule_;
