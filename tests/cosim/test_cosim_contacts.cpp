@@ -105,3 +105,20 @@ TEST(CosimContacts, ASceneWithoutThePairRefusesTheRunByName) {
   EXPECT_NE(run->err().find("contact pair 'Tip' is not declared by"), std::string::npos) << run->err();
   EXPECT_NE(run->err().find("expected one of: (none)"), std::string::npos) << run->err();
 }
+
+TEST(CosimContacts, AModelWithoutContactReceivesIsServedByAContactSceneAsBefore) {
+  // The paper's pendulum asks for no pair: a version-1 session with the contact scene.
+  ct::TempDir d;
+  auto run = ct::start_bondsim(d, "run",
+                               {"run", ct::project_path("models/impact_pendulum"), "--t-end", "0.2", "--with-visual",
+                                kScript, "--out", d / "r.csv"});
+  ASSERT_EQ(run->exit_code(), 0) << run->err();
+  const auto t = bondsim::plot::read_csv(d / "r.csv");
+  ASSERT_EQ(t.rows(), 201u);
+  EXPECT_EQ(t.find("Tip_d_mm"), t.names.size()) << "no contact columns";
+  const std::size_t phi = ct::column(t, "phi_rad"), px = ct::column(t, "Point1_x_mm");
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    // As CosimEndToEnd checks with the scripts of the paper (same-row bound there).
+    ASSERT_LT(std::fabs(t.columns[px][r] + kRod * std::sin(t.columns[phi][r])), 1e-9) << "row " << r;
+  }
+}
