@@ -5,6 +5,7 @@ add_executable(ipc_protocol_tests
   protocol_malformed_test.cpp
   protocol_fuzz_test.cpp
   protocol_golden_test.cpp
+  protocol_contacts_test.cpp
   handshake_test.cpp
   address_test.cpp
 )
@@ -22,6 +23,7 @@ add_executable(ipc_transport_tests
   fault_test.cpp
   fifo_setup_test.cpp
   tcp_token_test.cpp
+  contact_session_test.cpp
 )
 target_link_libraries(ipc_transport_tests PRIVATE bondsim_ipc GTest::gtest_main)
 target_compile_definitions(ipc_transport_tests PRIVATE IPC_TEST_PEER_PATH="$<TARGET_FILE:ipc_test_peer>")

@@ -30,7 +30,7 @@ bv::Scene build(const std::string& text, const std::vector<std::string>& part_di
 std::string error_of(const std::string& text, const std::vector<std::string>& part_dirs = {}) {
   try {
     build(text, part_dirs);
-  } catch (const bv::ScriptError& e) {
+  } catch (const bondsim::SourceError& e) {
     return e.what();
   }
   return "(no error)";

@@ -333,8 +333,8 @@ class Builder {
   void statement_(const ast::ContactDecl& c) {
     for (const auto* other : contacts_)
       if (other->name == c.name)
-        throw ScriptError(c.name_loc, "second contact '" + c.name + "' (the first is at " +
-                                          at(other->name_loc) + "), expected a new contact name");
+        throw SourceError(c.name_loc, "second contact '" + c.name + "' (the first is at " +
+                                          format_line_column(other->name_loc) + "), expected a new contact name");
     contacts_.push_back(&c);
   }
 
@@ -347,26 +347,26 @@ class Builder {
       const int k = body(ref);
       const Body& b = scene_.bodies[static_cast<std::size_t>(k)];
       if (b.collision.empty())
-        throw ScriptError(ref.loc, "body '" + b.name + "' with no geometry (no Set adds to it) in contact '" +
+        throw SourceError(ref.loc, "body '" + b.name + "' with no geometry (no Set adds to it) in contact '" +
                                        contact_name + "', expected a body with shapes or parts");
       return {k, index_range(0, b.collision.size())};
     }
     const auto it = items_.find(ref.name);
     if (it == items_.end())
-      throw ScriptError(ref.loc, "unknown name '" + ref.text + "' in contact '" + contact_name + "', " + expected,
+      throw SourceError(ref.loc, "unknown name '" + ref.text + "' in contact '" + contact_name + "', " + expected,
                         suggestion(ref.name, known_names()));
     if (it->second.kind != "set")
-      throw ScriptError(ref.loc, "'" + ref.text + "', a " + it->second.kind + " in contact '" +
+      throw SourceError(ref.loc, "'" + ref.text + "', a " + it->second.kind + " in contact '" +
                                      contact_name + "', " + expected);
     const auto placed = placements_.find(ref.name);
     if (placed == placements_.end())
-      throw ScriptError(ref.loc, "set '" + ref.text + "' in contact '" + contact_name +
+      throw SourceError(ref.loc, "set '" + ref.text + "' in contact '" + contact_name +
                                      "' is not added to a body, expected a set added to a body");
     std::vector<std::size_t> shapes;
     const int k = placed->second.front().body;
     for (const auto& p : placed->second) {
       if (p.body != k)
-        throw ScriptError(ref.loc, "set '" + ref.text + "' in contact '" + contact_name +
+        throw SourceError(ref.loc, "set '" + ref.text + "' in contact '" + contact_name +
                                        "' is added to two bodies, '" + body_name(k) + "' and '" +
                                        body_name(p.body) + "', expected a set added to one body");
       shapes.insert(shapes.end(), p.shapes.begin(), p.shapes.end());
@@ -387,7 +387,7 @@ class Builder {
         std::string reason = e.what();
         if (const auto pos = reason.find(": error: "); pos != std::string::npos)
           reason = reason.substr(pos + 9);
-        throw ScriptError(ref.loc, shape.source + " in contact '" + contact_name +
+        throw SourceError(ref.loc, shape.source + " in contact '" + contact_name +
                                        "' is not a closed surface: " + reason);
       }
     }
@@ -400,7 +400,7 @@ class Builder {
     std::tie(pair.body_a, pair.shapes_a) = contact_side(c.body_a, c.name);
     std::tie(pair.body_b, pair.shapes_b) = contact_side(c.body_b, c.name);
     if (pair.body_a == pair.body_b)
-      throw ScriptError(c.body_b.loc, "'" + c.body_b.text + "' on body '" + body_name(pair.body_b) +
+      throw SourceError(c.body_b.loc, "'" + c.body_b.text + "' on body '" + body_name(pair.body_b) +
                                           "' like '" + c.body_a.text + "' in contact '" + c.name +
                                           "', expected two different bodies (one body's shapes "
                                           "never move apart)");
