@@ -5,9 +5,11 @@
 //   ipc_latency [--exchanges 100000] [--rounds 5] [--nagle-exchanges 100]
 //               [--placement different|same|both] [--transport fifo|tcp|both]
 //
-// Three implementations per configuration: "bare" (blocking read()/write(), the
+// Four implementations per configuration: "bare" (blocking read()/write(), the
 // baseline), "ppoll" (bare plus the ppoll() before each read that any implementation
-// with a reply timeout and a stop request needs: the floor), "bondsim" (the library).
+// with a reply timeout and a stop request needs: the floor), "bondsim" (the library),
+// "bondsim+contact" (the library, the reply also carrying one contact pair of 4 points:
+// a version-2 PROBE of 384 bytes).
 // Each runs `rounds` rounds in rotating order (so slow drift of the machine's load hits
 // all alike), each round in fresh processes, after 1000 unmeasured warm-up exchanges.  "different cores": server on CPU 1, client on
 // CPU 0; "same core": both on CPU 0.  Progress goes to stderr, the table to stdout.
@@ -24,6 +26,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -57,6 +60,18 @@ ipc::ProbeReply probes_of(const ipc::State& s) {
   return {s.seq, s.t, {{x, s.t * 1000.0, 1.0}}};
 }
 
+// One contact pair, a manifold of 4 points (what a box resting on a face gives).
+ipc::ProbeReply probes_and_contact_of(const ipc::State& s, std::span<const std::size_t> pairs) {
+  ipc::ProbeReply r = probes_of(s);
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    ipc::PairContacts pair;
+    for (int k = 0; k < 4; ++k)
+      pair.push_back({-0.1 * k, {s.values[0], 1.0 * k, 0.0}, {s.values[0], 1.0 * k, -0.1 * k}, {0.0, 0.0, 1.0}});
+    r.contacts.push_back(std::move(pair));
+  }
+  return r;
+}
+
 // ---- server roles (run in a child process) ----
 
 int serve(const std::string& kind, const std::string& dir, const std::string& name) {
@@ -73,11 +88,12 @@ int serve(const std::string& kind, const std::string& dir, const std::string& na
     return 0;
   }
   ipc::ServerOptions o;
-  o.offer = {std::vector<std::string>(kJoints, "rad"), {"Point1"}, "", "ipc_latency"};
+  o.offer = {std::vector<std::string>(kJoints, "rad"), {"Point1"}, "", "ipc_latency", {"Tip"}};
   o.fifo_dir = dir;
   o.report = [](const std::string&) {};
-  auto server = kind == "bondsim-fifo" ? ipc::Server::on_pipe(name, o) : ipc::Server::on_tcp("0", o);
-  server->start(probes_of);
+  const bool fifo = kind == "bondsim-fifo" || kind == "bondsim+contact-fifo";
+  auto server = fifo ? ipc::Server::on_pipe(name, o) : ipc::Server::on_tcp("0", o);
+  server->start(ipc::Server::ContactHandler(probes_and_contact_of));  // no pairs asked: probes_of
   std::printf("ready %u\n", static_cast<unsigned>(server->port()));
   std::fflush(stdout);
   return server->wait().ok() ? 0 : 1;
@@ -119,10 +135,12 @@ void reap(const Child& c) {
   if (!WIFEXITED(st) || WEXITSTATUS(st) != 0) throw std::runtime_error("a benchmark server failed");
 }
 
-std::vector<std::int64_t> bondsim_client(const ipc::Endpoint& where, const std::string& dir, std::size_t n) {
+std::vector<std::int64_t> bondsim_client(const ipc::Endpoint& where, const std::string& dir, std::size_t n,
+                                         bool contact) {
   ipc::ClientOptions o;
   for (std::size_t i = 0; i < kJoints; ++i) o.signals.push_back({"q" + std::to_string(i + 1) + "_rad", "rad"});
   o.probes = {"Point1"};
+  if (contact) o.contacts = {"Tip"};
   o.fifo_dir = dir;
   ipc::Client c = ipc::Client::connect(where, o);
   std::vector<std::int64_t> ns;
@@ -133,7 +151,7 @@ std::vector<std::int64_t> bondsim_client(const ipc::Endpoint& where, const std::
     const auto t0 = std::chrono::steady_clock::now();
     const ipc::ProbeReply r = c.exchange(seq, static_cast<double>(seq) * 1e-3, q);
     const auto t1 = std::chrono::steady_clock::now();
-    if (r.seq != seq) throw std::runtime_error("wrong reply");
+    if (r.seq != seq || r.contacts.size() != o.contacts.size()) throw std::runtime_error("wrong reply");
     if (seq > kWarmup) ns.push_back(std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count());
   }
   c.bye();
@@ -173,7 +191,7 @@ std::vector<std::int64_t> round(const std::string& impl, const std::string& tran
     ns.assign(all.begin() + static_cast<std::ptrdiff_t>(warm), all.end());
   } else {
     const ipc::Endpoint where = ipc::parse_endpoint(transport == "fifo" ? name : "127.0.0.1:" + std::to_string(c.port));
-    ns = bondsim_client(where, dir, n);
+    ns = bondsim_client(where, dir, n, impl == "bondsim+contact");
   }
   reap(c);
   return ns;
@@ -186,10 +204,10 @@ struct Row {
 };
 
 void print_table(const std::vector<Row>& rows) {
-  std::printf("\n%-22s %-16s %-8s %8s %11s %11s %11s %8s %s\n", "transport", "placement", "impl", "n", "median_us",
+  std::printf("\n%-22s %-16s %-15s %8s %11s %11s %11s %8s %s\n", "transport", "placement", "impl", "n", "median_us",
               "p99_us", "max_us", "ratio", "target (<= 1.25x bare median)");
   for (const auto& r : rows) {
-    std::printf("%-22s %-16s %-8s %8zu %11.1f %11.1f %11.1f", r.transport.c_str(), r.placement.c_str(),
+    std::printf("%-22s %-16s %-15s %8zu %11.1f %11.1f %11.1f", r.transport.c_str(), r.placement.c_str(),
                 r.impl.c_str(), r.s.n, r.s.median_us, r.s.p99_us, r.s.max_us);
     if (r.ratio > 0 && r.impl == "ppoll") {
       std::printf(" %8.3f (bare + the waits a timeout needs: the floor)\n", r.ratio);
@@ -224,7 +242,7 @@ int drive(std::size_t n, int rounds, std::size_t nagle_n, const std::string& onl
       std::map<std::string, std::vector<std::int64_t>> samples;
       for (int r = 0; r < rounds; ++r) {
         // Rotate the order each round, so drift of the machine's load hits all alike.
-        const std::vector<std::string> order{"bare", "ppoll", "bondsim"};
+        const std::vector<std::string> order{"bare", "ppoll", "bondsim", "bondsim+contact"};
         for (std::size_t k = 0; k < order.size(); ++k) {
           const std::string& impl = order[(k + static_cast<std::size_t>(r)) % order.size()];
           std::cerr << "ipc_latency: " << p.name << ", " << transport << ", " << impl << ", round " << r + 1 << "/"
@@ -237,11 +255,14 @@ int drive(std::size_t n, int rounds, std::size_t nagle_n, const std::string& onl
       Row bare{tname, p.name, "bare", b::summarize(samples["bare"]), 0};
       Row floor{tname, p.name, "ppoll", b::summarize(samples["ppoll"]), 0};
       Row ours{tname, p.name, "bondsim", b::summarize(samples["bondsim"]), 0};
+      Row contact{tname, p.name, "bondsim+contact", b::summarize(samples["bondsim+contact"]), 0};
       floor.ratio = floor.s.median_us / bare.s.median_us;
       ours.ratio = ours.s.median_us / bare.s.median_us;
+      contact.ratio = contact.s.median_us / bare.s.median_us;
       rows.push_back(bare);
       rows.push_back(floor);
       rows.push_back(ours);
+      rows.push_back(contact);
     }
     if (nagle_n > 0 && only_transport != "fifo") {
       std::cerr << "ipc_latency: " << p.name << ", tcp without TCP_NODELAY, reply in two writes (" << nagle_n
@@ -250,7 +271,8 @@ int drive(std::size_t n, int rounds, std::size_t nagle_n, const std::string& onl
     }
   }
   std::filesystem::remove_all(dir);
-  std::printf("lock-step round trip: 80-byte request (STATE, 6 joints), 56-byte reply (PROBE, 1 probe)\n");
+  std::printf("lock-step round trip: 80-byte request (STATE, 6 joints), 56-byte reply (PROBE, 1 probe); "
+              "+contact: 384-byte reply (1 probe, 1 pair of 4 contact points)\n");
   print_table(rows);
   return 0;
 }
