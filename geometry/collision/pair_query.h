@@ -31,9 +31,10 @@
 
 namespace bondsim::geometry {
 
-// The solver settings of every query: FCL's own GJK/EPA (GST_INDEP) with a distance
-// tolerance of 1e-9 (libccd's default solver, at its default 1e-6, was 1.2e-6 mm off
-// near contact on the pendulum scene; GST_INDEP at 1e-9 was 2e-11 mm off).
+// The solver settings of every distance query: FCL's own GJK (GST_INDEP) with a
+// distance tolerance of 1e-9.  On the pendulum's rod against its ground block, 1000
+// poses 1e-4 to 10 mm apart, FCL's default libccd solver was 1.2e-6 mm off (at
+// tolerance 1e-6 or 1e-9) and GST_INDEP 2.2e-11 mm.
 constexpr double kDistanceTolerance = 1e-9;
 
 // Throws std::invalid_argument when either side has no shapes.
