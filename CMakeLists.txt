@@ -26,10 +26,7 @@ function(bondsim_defaults target)
     -Wconversion -Wsign-conversion -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
     # GCC 12 reports impossible overlaps inside libstdc++'s std::string at -O2/-O3
     # (GCC bug 105329): a false positive in the standard library, not in our code.
-    -Wno-restrict
-    # The same GCC 12 false positive in std::string operator+ at -O3 (GCC bug 105651),
-    # reported once precompiled headers change the inlining context of test files.
-    -Wno-stringop-overflow)
+    -Wno-restrict)
   if(BONDSIM_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

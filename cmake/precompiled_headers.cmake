@@ -53,6 +53,17 @@ if(BONDSIM_PCH)
     foreach(gtest_target GTest::gtest_main GTest::gtest)
       bondsim_reuse_pch(${PROJECT_SOURCE_DIR}/tests ${gtest_target} bondsim_test_pch)
     endforeach()
+    # With the header in front, GCC 12 at -O3 inlines std::string's operator+ in test
+    # bodies differently and reports overflows inside libstdc++ that cannot happen
+    # (GCC bugs 105651, 106199: `"q" + std::to_string(i) + "_rad"`).  Off for the test
+    # executables only; the libraries and programs keep both warnings.
+    bondsim_targets_below(${PROJECT_SOURCE_DIR}/tests test_targets)
+    foreach(t IN LISTS test_targets)
+      get_target_property(pch_from ${t} PRECOMPILE_HEADERS_REUSE_FROM)
+      if(pch_from STREQUAL "bondsim_test_pch")
+        target_compile_options(${t} PRIVATE -Wno-stringop-overflow -Wno-array-bounds)
+      endif()
+    endforeach()
   endif()
   add_library(bondsim_cli_pch OBJECT ${PROJECT_SOURCE_DIR}/cmake/pch_anchor.cpp)
   target_link_libraries(bondsim_cli_pch PRIVATE CLI11::CLI11 Eigen3::Eigen)
