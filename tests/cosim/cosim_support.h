@@ -3,6 +3,7 @@
 // run as processes with their output in files, a scratch folder per test, pipe names
 // of our own, and the results CSV read back with bondsim's own reader.
 
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
@@ -147,6 +148,21 @@ class Process {
   std::optional<int> status_;
   fs::path out_, err_;
 };
+
+// Waits until `csv` holds at least `rows` complete data rows (lines after the header),
+// while `writer` runs; false on timeout or if the writer ended first.  A run that is
+// writing rows is mid-run: the condition a fault test waits for before it strikes.
+inline bool wait_for_csv_rows(Process& writer, const fs::path& csv, std::size_t rows, milliseconds timeout) {
+  const auto deadline = Clock::now() + timeout;
+  while (Clock::now() < deadline) {
+    const std::string text = fs::exists(csv) ? slurp(csv) : std::string();
+    const auto lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+    if (lines > rows) return true;
+    if (writer.wait(milliseconds(0))) return false;
+    std::this_thread::sleep_for(milliseconds(1));
+  }
+  return false;
+}
 
 // `bondsim-visual serve ARGS...` started and ready to accept a client (its "ready" line).
 inline std::unique_ptr<Process> start_serve(const TempDir& dir, const std::string& tag,

@@ -122,7 +122,11 @@ TEST(CosimFaults, VisualizerKilledAndTheRunContinues) {
   auto run = ct::start_bondsim(d, "run",
                                {"run", kIrbModel, "--t-end", "60", "--with-visual", kIrbScript, "--visual-timeout",
                                 "60", "--on-visual-loss", "continue", "--out", d / "r.csv"});
-  ASSERT_TRUE(run->wait_for_output("wall", milliseconds(60000), true)) << run->err();
+  // Mid-run is when rows are being written: lock-step, they cannot all be written before
+  // the visualizer has answered 60000 exchanges (over a second), so a first row is a
+  // condition, where a progress line (printed after a second of wall time) raced a run
+  // that ended sooner.
+  ASSERT_TRUE(ct::wait_for_csv_rows(*run, d / "r.csv", 1, milliseconds(60000))) << run->err();
   ::kill(visualizer_pid(run->err()), SIGKILL);
   ASSERT_EQ(run->exit_code(milliseconds(120000)), 0) << run->err();
   const std::string err = run->err();
