@@ -245,7 +245,7 @@ class Parser {
     }
     if (in_.peek().kind != TokenKind::Semicolon)
       in_.fail(in_.peek(), std::string(has_margin ? "';'" : "'margin' or ';'") + " to end the " +
-                               key.text + " statement begun at " + line_col(key.loc));
+                               key.text + " statement begun at " + format_line_column(key.loc));
     in_.next();
     return c;
   }
