@@ -65,6 +65,7 @@ struct IndexOneDae {
   std::vector<DaeEquation> constraints;  // lower forms of differentiated equations
   std::vector<Output> outputs;           // values over slot leaves
   std::vector<Input> inputs;
+  std::vector<Hold> holds;               // values over slot leaves
   std::optional<IpcSpec> ipc;            // sends over slot leaves
   RunDefaults defaults;
   std::vector<std::string> parameters;

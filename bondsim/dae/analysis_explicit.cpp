@@ -22,6 +22,7 @@ std::vector<bool> derivatives_read(const System& sys, const ExprPool& pool, cons
   for (const Output& o : sys.outputs) values.push_back(o.value);
   if (sys.ipc)
     for (const auto& s : sys.ipc->sends) values.push_back(s.value);
+  for (const Hold& h : sys.holds) values.push_back(h.value);
   for (ExprId v : values) {
     std::vector<ExprId> ls;
     leaves.collect(v, is_der, ls);
@@ -154,6 +155,7 @@ ReductionProblem reduction_problem(const System& sys, ExprPool& pool, const Alia
   for (const Output& o : sys.outputs) request_derivatives(o.value, o.where);
   if (sys.ipc)
     for (const auto& s : sys.ipc->sends) request_derivatives(s.value, sys.ipc->where);
+  for (const Hold& h : sys.holds) request_derivatives(h.value, h.where);
   p.differentiated.resize(p.cols.size(), false);
   return p;
 }

@@ -142,6 +142,8 @@ void map_outputs(const System& sys, const ExplicitStage& ex, const IndexReductio
     out.ipc = *sys.ipc;
     for (auto& s : out.ipc->sends) s.value = to_slots(s.value, sys.ipc->where, "IPC signal " + s.name);
   }
+  for (const Hold& h : sys.holds)
+    out.holds.push_back({h.input, to_slots(h.value, h.where, "held value " + sys.inputs[h.input].name), h.where});
 }
 
 }  // namespace bondsim::dae::analysis

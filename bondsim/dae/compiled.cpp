@@ -100,6 +100,9 @@ CompiledDae::CompiledDae(IndexOneDae dae) : dae_(std::move(dae)) {
   if (dae_.ipc)
     for (const auto& s : dae_.ipc->sends) sends.push_back(s.value);
   sends_ = Tape(pool, sends, modes_);
+  std::vector<ExprId> held;
+  for (const Hold& h : dae_.holds) held.push_back(h.value);
+  holds_ = Tape(pool, held, modes_);
 
   // Constraints and their Jacobian with respect to the differential unknowns.
   std::vector<std::int64_t> state_index(n, -1);

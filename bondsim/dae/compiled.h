@@ -59,6 +59,7 @@ class CompiledDae {
 
   const Tape& outputs() const { return outputs_; }
   const Tape& sends() const { return sends_; }
+  const Tape& holds() const { return holds_; }          // IndexOneDae::holds' values
 
   // Differential unknowns (IDA id 1), as slot indices.
   const std::vector<std::uint32_t>& states() const { return states_; }
@@ -73,7 +74,7 @@ class CompiledDae {
   std::vector<std::int64_t> col_start_;
   std::vector<EventRelation> relations_;
   ModeMap modes_;
-  Tape roots_, truth_, outputs_, sends_;
+  Tape roots_, truth_, outputs_, sends_, holds_;
   std::vector<std::uint32_t> states_;
   Tape constraints_, constraint_jacobian_;
   std::vector<ConstraintEntry> constraint_entries_;

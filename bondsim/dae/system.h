@@ -48,6 +48,15 @@ struct Input {
   SourceLoc where;
 };
 
+// A held value (`hold NAME = EXPR;`): the input `input` takes the value of `value` at the
+// start and right after every answered exchange, and is constant in between.  The
+// equations see the input as piecewise constant, like a received signal.
+struct Hold {
+  std::uint32_t input = 0;    // index into System::inputs
+  ExprId value = 0;
+  SourceLoc where;
+};
+
 // The model's IPC component (the paper's ring), if it has one.
 struct IpcSpec {
   struct Send {
@@ -90,6 +99,7 @@ struct System {
   std::vector<Equation> eqs;
   std::vector<Output> outputs;
   std::vector<Input> inputs;
+  std::vector<Hold> holds;
   std::vector<Annotation> annotations;
   std::optional<IpcSpec> ipc;
   RunDefaults defaults;

@@ -108,13 +108,13 @@ struct NetBond {
 };
 
 struct Symbol {
-  enum class Kind { Parameter, Node, Child, Port, Input, Signal, Variable, Receive };
+  enum class Kind { Parameter, Node, Child, Port, Input, Signal, Variable, Receive, Hold };
   Kind kind = Kind::Parameter;
   SourceLoc loc;
-  Value value;                       // Parameter, Variable, Receive
+  Value value;                       // Parameter, Variable, Receive, Hold
   int node = -1;                     // Node, Port
   Instance* child = nullptr;         // Child
-  const Stmt* stmt = nullptr;        // Signal, Input (declaration), Variable
+  const Stmt* stmt = nullptr;        // Signal, Input (declaration), Variable, Hold
   const Expr* bound = nullptr;       // Input: the argument bound at instantiation
   Instance* bound_scope = nullptr;
   std::optional<Value> memo;         // Signal / Input
@@ -170,6 +170,8 @@ class Elaborator {
   void declare_element(Instance& inst, const Stmt& s, Kind kind);
   void declare_variable(Instance& inst, const Stmt& s);
   void declare_receives(Instance& inst, const Stmt& s);
+  void declare_hold(Instance& inst, const Stmt& s);
+  void hold_value(Instance& inst, const Stmt& s);
   void constant_element_args(RawNode& n);
   void apply_arg_dims(int node, const std::string& arg, const Value& v);
   std::vector<std::uint32_t> new_vars(const std::string& name, int rows, int cols,

@@ -216,10 +216,21 @@ void Elaborator::statement_equations(Instance& inst) {
       case StmtKind::Annotate: annotation(inst, s); break;
       case StmtKind::Run: run_defaults(inst, s); break;
       case StmtKind::Ipc: ipc_block(inst, s); break;
+      case StmtKind::Hold: hold_value(inst, s); break;
       default: break;
     }
   }
   for (auto& c : inst.children) statement_equations(*c);
+}
+
+void Elaborator::hold_value(Instance& inst, const Stmt& s) {
+  const Value held = to_value(lookup(inst, s.name, s.name_loc), s.name_loc);
+  const Value v = eval(*s.value, inst);
+  if (v.is_string || v.rows != held.rows || v.cols != held.cols)
+    throw SourceError(lang::first_loc(*s.value), "found " + shape_text(v) + " held as " + inst.sub(s.name) +
+                                                     ", expected " + shape_text(held.rows, held.cols));
+  for (std::size_t k = 0; k < v.e.size(); ++k)
+    sys_.holds.push_back({sys_.pool.node(held.e[k]).a, v.e[k], s.name_loc});
 }
 
 void Elaborator::run_defaults(Instance& inst, const Stmt& s) {

@@ -303,6 +303,9 @@ void Elaborator::declare(Instance& inst, const Stmt& s) {
     case StmtKind::Ipc:
       declare_receives(inst, s);
       return;
+    case StmtKind::Hold:
+      declare_hold(inst, s);
+      return;
     case StmtKind::Instance: {
       if (s.type == "0" || s.type == "1") {
         declare_element(inst, s, s.type == "0" ? Kind::Zero : Kind::One);
@@ -500,6 +503,38 @@ void Elaborator::declare_receives(Instance& inst, const Stmt& s) {
     // The signals hold 0 until the first reply, as a receive without an initial value.
     for (std::string_view suffix : dae::kContactSignalSuffixes) declare(c.name + std::string(suffix), c.loc, 0.0);
   }
+}
+
+// A held value is a block of inputs (named as variables are: `c.point[2]`) that the
+// solver sets from its expression (System::holds, filled by hold_value once the
+// expression can be evaluated).
+void Elaborator::declare_hold(Instance& inst, const Stmt& s) {
+  const std::string path = inst.sub(s.name);
+  int rows = 1, cols = 1;
+  if (!s.shape.empty()) {
+    rows = eval_int(*s.shape[0], inst, "the size of " + path, 1);
+    if (s.shape.size() > 1) cols = eval_int(*s.shape[1], inst, "the size of " + path, 1);
+  }
+  Value val = Value::matrix(rows, cols, {});
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      dae::Input in;
+      in.name = path;
+      if (cols > 1)
+        in.name += "[" + std::to_string(r + 1) + "," + std::to_string(c + 1) + "]";
+      else if (rows > 1)
+        in.name += "[" + std::to_string(r + 1) + "]";
+      in.where = s.name_loc;
+      const auto idx = static_cast<std::uint32_t>(sys_.inputs.size());
+      sys_.inputs.push_back(std::move(in));
+      val.e.push_back(sys_.pool.input(idx));
+    }
+  Symbol sym;
+  sym.kind = Symbol::Kind::Hold;
+  sym.loc = s.name_loc;
+  sym.stmt = &s;
+  sym.value = std::move(val);
+  declare_symbol(inst, s.name, std::move(sym));
 }
 
 }  // namespace bondsim::graph::detail

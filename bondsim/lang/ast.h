@@ -73,6 +73,7 @@ enum class StmtKind {
   Port,       // port name [dim] in|out;
   Input,      // input name [shape] (= default)?;     a signal input of a component
   Signal,     // signal name = value;
+  Hold,       // hold name [shape] = value;   value taken at the start and each exchange
   Variable,   // variable name [shape] (= guess)? "unit"?;
   State,      // state name [shape] = start "unit"?;
   Equation,   // equation lhs = value;

@@ -37,8 +37,8 @@ std::string BondEnd::text() const {
 
 namespace {
 
-constexpr std::array<std::string_view, 15> kStatementWords = {
-    "parameter", "port", "input", "signal", "variable", "state", "equation", "output",
+constexpr std::array<std::string_view, 16> kStatementWords = {
+    "parameter", "port", "input", "signal", "hold", "variable", "state", "equation", "output",
     "bond", "annotate", "ipc", "run", "import", "component", "model"};
 
 class Parser {
@@ -143,6 +143,7 @@ class Parser {
     if (w == "input") return input();
     if (w == "signal") return named_value(StmtKind::Signal);
     if (w == "output") return named_value(StmtKind::Output);
+    if (w == "hold") return hold();
     if (w == "variable") return variable(StmtKind::Variable);
     if (w == "state") return variable(StmtKind::State);
     if (w == "equation") return equation();
@@ -207,6 +208,16 @@ class Parser {
     declared_name(s, "an input name");
     optional_shape(s);
     if (accept(Tok::Assign)) s.value = expr();
+    semicolon();
+    return s;
+  }
+
+  Stmt hold() {
+    Stmt s = begin(StmtKind::Hold);
+    declared_name(s, "a held value's name");
+    optional_shape(s);
+    expect(Tok::Assign, "'=' and the expression to hold");
+    s.value = expr();
     semicolon();
     return s;
   }

@@ -142,6 +142,7 @@ bool IpcExchange::exchange(double t, std::span<const double> sends, std::span<do
   const std::uint64_t seq = ++seq_;
   last_t_ = t;
   entries_.push_back(Entry{seq, {}});
+  answered_ = false;
   if (lost_) {
     entries_.back().values.assign(layout_.receives.size(), kNaN);
     return false;  // the inputs keep their last received values
@@ -160,7 +161,10 @@ bool IpcExchange::exchange(double t, std::span<const double> sends, std::span<do
         seconds(t) + " s)");
     return false;
   }
-  return apply_newest(inputs);
+  const std::uint64_t applied = newest_applied_;
+  const bool changed = apply_newest(inputs);
+  answered_ = newest_applied_ != applied;
+  return changed;
 }
 
 void IpcExchange::lose(const ipc::Error& e, double t) {

@@ -82,6 +82,10 @@ class IpcExchange : public solve::InputExchange {
   // feed result columns, and the solver need not stop at exchanges).
   bool affects_solution() const override { return restart_on_change_; }
   bool exchange(double t, std::span<const double> sends, std::span<double> inputs) override;
+  // A reply was applied to the inputs by the last exchange (lock-step: its own).
+  bool answered() const override { return answered_; }
+  // A model that receives contacts is also exchanged at its events (contact onset).
+  bool exchange_at_events() const override { return !layout_.contacts.empty(); }
 
   // For the rows (received_columns.h).  The latest exchange's seq (0 before the first).
   std::uint64_t last_seq() const { return seq_; }
@@ -126,6 +130,7 @@ class IpcExchange : public solve::InputExchange {
   double last_t_ = 0.0;
   std::uint64_t newest_applied_ = 0;
   std::deque<Entry> entries_;  // exchanges not yet forgotten, in seq order
+  bool answered_ = false;
   bool lost_ = false;
   bool finished_ = false;
   std::string loss_message_;

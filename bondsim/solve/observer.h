@@ -54,6 +54,14 @@ class InputExchange {
   // sends: the model's IPC signals at t (IpcSpec::sends order); inputs: all of
   // System::inputs, to be updated in place.  Returns true if any input changed.
   virtual bool exchange(double t, std::span<const double> sends, std::span<double> inputs) = 0;
+  // Whether the last exchange() brought an answer (false once the visualizer is lost
+  // and the run continues without it).  The model's held values are taken only after
+  // an answer, from the state at that exchange and the inputs it set.
+  virtual bool answered() const { return true; }
+  // Whether the solver also exchanges at every event (a root of a relation), between
+  // the exchanges of the fixed interval: the model's contact onsets are events, and the
+  // geometry is asked again at that instant.
+  virtual bool exchange_at_events() const { return false; }
 };
 
 }  // namespace bondsim::solve

@@ -39,7 +39,7 @@ struct Simulator::Impl {
   std::vector<double> inputs, modes;
   std::unique_ptr<IdaIntegrator> ida;
   ConstraintProjection projection;
-  dae::TapeWorkspace output_workspace, send_workspace, truth_workspace;
+  dae::TapeWorkspace output_workspace, send_workspace, truth_workspace, hold_workspace;
   std::vector<double> outputs, sends;
   std::vector<double> y_plain, yp_plain;  // n == 0 or before IDA exists
   StepPolynomial poly;                    // the last step's interpolant
@@ -53,6 +53,7 @@ struct Simulator::Impl {
         output_workspace(m.outputs()),
         send_workspace(m.sends()),
         truth_workspace(m.truth()),
+        hold_workspace(m.holds()),
         outputs(m.dae().outputs.size()),
         sends(m.sends().root_slots().size()) {
     for (const auto& in : m.dae().inputs) inputs.push_back(in.initial);
@@ -205,14 +206,37 @@ struct Simulator::Impl {
     }
   }
 
-  // Returns true if the inputs changed.
+  bool has_holds() const { return !model.dae().holds.empty(); }
+
+  // The held values from the point (t, yy, yyp) and the current inputs; all are
+  // evaluated before any is set, so a hold that reads another reads its old value.
+  // Returns true if one changed.
+  bool take_holds(double t, const double* yy, const double* yyp) {
+    if (!has_holds()) return false;
+    hold_workspace.run({t, yy, yyp, inputs.data(), modes.data()});
+    bool changed = false;
+    const auto& holds = model.dae().holds;
+    for (std::size_t i = 0; i < holds.size(); ++i) {
+      const double v = hold_workspace.root(i);
+      double& in = inputs[holds[i].input];
+      if (in != v) changed = true;
+      in = v;
+    }
+    return changed;
+  }
+
+  // Returns true if the inputs changed (received or held).  yy/yyp must hold every
+  // unknown the sends and the holds read.
   bool do_exchange(double t, const double* yy, const double* yyp) {
     send_workspace.run({t, yy, yyp, inputs.data(), modes.data()});
     for (std::size_t i = 0; i < send_workspace.roots(); ++i) sends[i] = send_workspace.root(i);
-    return exchange->exchange(t, sends, inputs);
+    bool changed = exchange->exchange(t, sends, inputs);
+    if (exchange->answered()) changed = take_holds(t, yy, yyp) || changed;
+    return changed;
   }
 
-  void handle_roots(double t, double tout1) {
+  // Returns the relations whose modes were set from their crossing.
+  std::vector<bool> handle_roots(double t, double tout1) {
     const std::vector<int> found = ida->roots_found();
     std::vector<bool> exempt(found.size(), false);
     for (std::size_t k = 0; k < found.size(); ++k) {
@@ -226,6 +250,7 @@ struct Simulator::Impl {
     }
     ida->add_counters(stats);
     restart(t, tout1, false, exempt);
+    return exempt;
   }
 
   RunOutcome run() {
@@ -248,7 +273,7 @@ struct Simulator::Impl {
       modes = truth(t0);
       const double tout1 = t0 + std::min(dt, std::max(opt.t_end - t0, dt));
       restart(t0, tout1, true, {});
-      if (exchange && do_exchange(t0, y(), yp())) restart(t0, tout1, false, {});
+      if (exchange ? do_exchange(t0, y(), yp()) : take_holds(t0, y(), yp())) restart(t0, tout1, false, {});
       emit(t0, y(), yp());
 
       OutputClock clock(t0, opt.t_end, dt, exchange != nullptr,
@@ -274,7 +299,7 @@ struct Simulator::Impl {
         // unless the exchange cannot change what the equations read (then it is
         // interpolated inside the step, like a row); nor past the next row when rows are
         // to be converged steps (stop_at_outputs).
-        const bool stop_at_exchange = exchange && exchange->affects_solution();
+        const bool stop_at_exchange = exchange && (exchange->affects_solution() || has_holds());
         double t_stop = stop_at_exchange ? std::min(opt.t_end, clock.next_exchange()) : opt.t_end;
         if (opt.stop_at_outputs) t_stop = std::min(t_stop, clock.next_output());
         ida->set_stop_time(t_stop);
@@ -297,7 +322,10 @@ struct Simulator::Impl {
           if (!OutputClock::inside_step(te, limit, root)) break;
           bool changed = false;
           if (te == tx) {
-            interpolate_for(model.sends(), te);
+            if (has_holds())
+              poly.eval_all(te, ybuf.data(), ypbuf.data());
+            else
+              interpolate_for(model.sends(), te);
             changed = do_exchange(te, ybuf.data(), ypbuf.data());
             clock.exchange_done();
           }
@@ -322,7 +350,14 @@ struct Simulator::Impl {
         last_event_t = t;
         if (events_here > 100)
           throw RunFailure{"events chatter at t = " + fmt(t) + " s (over 100 at one instant)"};
-        handle_roots(t, clock.next_output());
+        const std::vector<bool> crossed = handle_roots(t, clock.next_output());
+        // The exchange at the event, from the consistent state there (the relations
+        // that just crossed keep the mode of their crossing); the next row and the
+        // grid's exchanges follow as usual.
+        if (exchange && exchange->exchange_at_events()) {
+          ++stats.event_exchanges;
+          if (do_exchange(t, y(), yp())) restart(t, clock.next_output(), false, crossed);
+        }
       }
       if (interrupted) {
         out.end = RunEnd::Interrupted;

@@ -21,6 +21,10 @@ std::string RunStats::format() const {
                 jacobian_evals, linear_setups, nonlinear_iters, nonlinear_fails,
                 error_test_fails, root_evals, relations, events, restarts, outputs);
   std::string s = buf;
+  if (event_exchanges > 0) {
+    std::snprintf(buf, sizeof buf, "exchanges at events: %ld\n", event_exchanges);
+    s += buf;
+  }
   if (constraints > 0) {
     std::snprintf(buf, sizeof buf, "constraint drift: max |residual| %.3g at t = %.6g s (%s)\n",
                   constraint_drift, drift_time, drift_constraint.c_str());

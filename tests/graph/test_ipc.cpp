@@ -158,3 +158,58 @@ TEST(Ipc, ReceiveContactErrors) {
 }
 
 }  // namespace
+
+TEST(Hold, DeclaresInputsAndTheirValuesInsideAComponent) {
+  const auto lm = load_model_text(R"(
+component C {
+  input R[2, 2] = eye(2);
+  state x[2] = [1; 2];
+  equation der(x) = [0; 0];
+  hold s[2] = R' * ([10; 20] - x);
+  output s1 = s[1];
+}
+model m {
+  C c(R = [0, -1; 1, 0]);
+}
+)", "m.bgm", {});
+  const auto& s = lm.system;
+  ASSERT_EQ(s.inputs.size(), 2u);
+  EXPECT_EQ(s.inputs[0].name, "c.s[1]");
+  EXPECT_EQ(s.inputs[1].name, "c.s[2]");
+  EXPECT_EQ(s.inputs[0].where.line, 6);
+  ASSERT_EQ(s.holds.size(), 2u);
+  EXPECT_EQ(s.holds[0].input, 0u);
+  EXPECT_EQ(s.holds[1].input, 1u);
+  // R' ([10; 20] - x) at x = (1, 2): R' = [0, 1; -1, 0], so (18, -9).
+  const double y[2] = {1, 2};
+  const double in[2] = {0, 0};
+  EXPECT_DOUBLE_EQ(bondsim::dae::evaluate(s.pool, s.holds[0].value, 0, y, nullptr, in), 18);
+  EXPECT_DOUBLE_EQ(bondsim::dae::evaluate(s.pool, s.holds[1].value, 0, y, nullptr, in), -9);
+  // The equations and outputs read the held inputs, not the expression.
+  Point p;
+  p.y = {{"c.x[1]", 1}, {"c.x[2]", 2}};
+  p.inputs = {5, 6};
+  EXPECT_DOUBLE_EQ(output_at(s, "c.s1", p), 5);
+}
+
+TEST(Hold, Errors) {
+  const auto error_of = [](const std::string& text) -> std::string {
+    try {
+      load_model_text(text, "m.bgm", {});
+    } catch (const bondsim::SourceError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_NE(error_of("model m {\n  hold h[3] = [1; 2];\n}")
+                .find("m.bgm:2:15: error: found a 2-vector held as h, expected a 3-vector"),
+            std::string::npos)
+      << error_of("model m {\n  hold h[3] = [1; 2];\n}");
+  EXPECT_NE(error_of("model m {\n  hold h = 1;\n  state x = h;\n  equation der(x) = 0;\n}")
+                .find("m.bgm:3:13: error: found held value h"),
+            std::string::npos)
+      << error_of("model m {\n  hold h = 1;\n  state x = h;\n  equation der(x) = 0;\n}");
+  EXPECT_NE(error_of("model m {\n  hold = 1;\n}").find("m.bgm:2:8: error: found '=', expected a held value's name"),
+            std::string::npos)
+      << error_of("model m {\n  hold = 1;\n}");
+}

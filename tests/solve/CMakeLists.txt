@@ -4,6 +4,7 @@ add_executable(test_solve
   test_index_reduction.cpp
   test_events.cpp
   test_exchange.cpp
+  test_holds.cpp
   test_serial_kernels.cpp
   test_output_clock.cpp
 )
