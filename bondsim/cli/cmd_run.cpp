@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "bondsim/cli/commands.h"
 #include "bondsim/cli/cosim_options.h"
@@ -15,6 +16,7 @@
 #include "bondsim/dae/compiled.h"
 #include "bondsim/graph/load_model.h"
 #include "bondsim/sinks/csv_sink.h"
+#include "bondsim/sinks/event_log.h"
 #include "bondsim/solve/simulator.h"
 
 namespace bondsim::cli {
@@ -25,6 +27,7 @@ struct RunArgs {
   ModelArgs model;
   RunOverrides overrides;
   std::string out;
+  std::string events;
   bool stats = false;
   std::string linear = "auto";
   std::size_t sparse_threshold = solve::SolverOptions{}.sparse_threshold;
@@ -57,6 +60,8 @@ int run_command(const RunArgs& a) {
   solve::Simulator sim(model, opt);
   sim.add_observer(cosim.rows(csv));
   sim.add_observer(progress);
+  std::optional<sinks::EventLog> events;
+  if (!a.events.empty()) sim.add_observer(events.emplace(a.events));
   sim.set_exchange(cosim.exchange());
   solve::RunOutcome outcome;
   try {
@@ -99,6 +104,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
   sub->add_option("--atol", a->overrides.atol, "absolute tolerance (default: the model's, else 1e-8)");
   sub->add_option("--out", a->out, "CSV file for the results (t_s and the model's outputs)")
       ->required();
+  sub->add_option("--events", a->events,
+                  "CSV file for the events: t_s and the relation that crossed, one row each");
   sub->add_flag("--stats", a->stats, "print solver statistics when the run ends");
   sub->add_option("--linear-solver", a->linear, "auto (by size), dense or klu")
       ->check(CLI::IsMember({"auto", "dense", "klu"}));

@@ -1,6 +1,7 @@
 # sinks/: where a run's results go: CSV streaming, and the IPC component's exchange.
 add_library(bondsim_sinks
   csv_sink.cpp
+  event_log.cpp
 )
 target_include_directories(bondsim_sinks PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bondsim_sinks PUBLIC bondsim_solve Threads::Threads)
