@@ -1,0 +1,146 @@
+// The dynamics of contacts from the geometry, end to end with the real programs:
+// models/impact_pendulum_contact.bgm (GeometryContact driven by the contact pair Tip)
+// co-simulated with `bondsim-visual serve`, against models/impact_pendulum.bgm with its
+// PlaneContact on the same rim point (contact_offset = 0.01084) run alone.  The angle
+// over the whole second with all five bounces, the instant of first contact, the energy
+// through every impact, friction against slip, and a visualizer lost during contact.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "tests/cosim/cosim_support.h"
+
+namespace ct = bondsim::cosim_test;
+
+namespace {
+
+const std::string kContactModel = ct::project_path("models/impact_pendulum_contact.bgm");
+const std::string kPlaneModel = ct::project_path("models/impact_pendulum.bgm");
+const std::string kV1Script = ct::project_path("scripts/impact_pendulum_v1_contact.scn");
+// The V1 contact scene with the ground block centred on z = 0: the rim meets the inside
+// of the face (the V1 block's face ends at z = 0, the rim's own z; see the file).
+const std::string kFaceScript = ct::project_path("tests/cosim/models/impact_pendulum_face_contact.scn");
+
+// The event times of a `bondsim run --events` file (t_s, then the relation's text).
+std::vector<double> event_times(const ct::fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::vector<double> t;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) t.push_back(std::stod(line.substr(0, line.find(','))));
+  return t;
+}
+
+struct Runs {
+  bondsim::plot::CsvTable contact, plane;
+  std::vector<double> contact_events, plane_events;
+};
+
+Runs run_both(const ct::TempDir& d, const std::string& script) {
+  Runs r;
+  auto c = ct::start_bondsim(d, "contact",
+                             {"run", kContactModel, "--with-visual", script, "--out", d / "c.csv", "--events",
+                              d / "c_events.csv"});
+  auto p = ct::start_bondsim(d, "plane",
+                             {"run", kPlaneModel, "--set", "contact_offset=0.01084", "--out", d / "p.csv", "--events",
+                              d / "p_events.csv"});
+  EXPECT_EQ(c->exit_code(), 0) << c->err();
+  EXPECT_EQ(p->exit_code(), 0) << p->err();
+  r.contact = bondsim::plot::read_csv(d / "c.csv");
+  r.plane = bondsim::plot::read_csv(d / "p.csv");
+  r.contact_events = event_times(d / "c_events.csv");
+  r.plane_events = event_times(d / "p_events.csv");
+  return r;
+}
+
+// Rows where the rod is in contact, grouped into impacts [first, last].
+std::vector<std::pair<std::size_t, std::size_t>> impacts(const bondsim::plot::CsvTable& t) {
+  const std::size_t fn = ct::column(t, "normal_force_N"), pen = ct::column(t, "penetration_mm");
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const bool in = t.columns[fn][r] > 0.0 || t.columns[pen][r] > 0.0;
+    if (!in) continue;
+    if (!out.empty() && out.back().second + 1 == r)
+      out.back().second = r;
+    else
+      out.push_back({r, r});
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(CosimContactDynamics, BouncesAsThePlaneModelOnTheSameRimPoint) {
+  ct::TempDir d;
+  const Runs r = run_both(d, kFaceScript);
+  ASSERT_EQ(r.contact.rows(), 1001u);
+  ASSERT_EQ(r.plane.rows(), 1001u);
+  const std::size_t pc = ct::column(r.contact, "phi_rad"), pp = ct::column(r.plane, "phi_rad");
+  double worst = 0.0;
+  for (std::size_t i = 0; i < r.contact.rows(); ++i)
+    worst = std::max(worst, std::fabs(r.contact.columns[pc][i] - r.plane.columns[pp][i]));
+  // Measured: 1.24e-7 rad over the second (rtol 1e-10; the tracked point is re-anchored
+  // to the geometry's, from the joint angle, while the plane model's is integrated: their
+  // 4e-9 m difference at the first impact changes its impulse by a few 1e-6).
+  EXPECT_LT(worst, 1e-6);
+  const auto ic = impacts(r.contact), ip = impacts(r.plane);
+  EXPECT_EQ(ic.size(), 5u) << "every bounce of the second";
+  EXPECT_EQ(ic, ip) << "the same rows in contact";
+  // First contact: the first event of each run (k d + c d' > 0 on the rim).  Measured
+  // 8.5e-10 s apart: both root-find the same relation on the same point.
+  ASSERT_FALSE(r.contact_events.empty());
+  ASSERT_FALSE(r.plane_events.empty());
+  EXPECT_NEAR(r.contact_events.front(), r.plane_events.front(), 1e-6);
+  EXPECT_NEAR(r.contact_events.front(), 0.14917787, 1e-7) << "the plane model's own first contact";
+}
+
+TEST(CosimContactDynamics, EnergyNeverGrowsAndFrictionOpposesSlip) {
+  ct::TempDir d;
+  const Runs r = run_both(d, kFaceScript);
+  const auto& t = r.contact;
+  ASSERT_EQ(t.rows(), 1001u);
+  const std::size_t e = ct::column(t, "energy_J"), fy = ct::column(t, "friction_y_N");
+  const std::size_t sy = ct::column(t, "slip_y_mps"), fn = ct::column(t, "normal_force_N");
+  // Row to row the total (kinetic + potential + elastic) never grows beyond the
+  // integration error: measured at most 2.0e-10 J a row, in free flight.
+  for (std::size_t i = 1; i < t.rows(); ++i) EXPECT_LE(t.columns[e][i], t.columns[e][i - 1] + 1e-9) << "row " << i;
+  // Through every impact it drops (damping and friction): measured 0.056 to 0.247 J.
+  for (const auto& [first, last] : impacts(t)) {
+    ASSERT_GT(first, 0u);
+    ASSERT_LT(last + 1, t.rows());
+    EXPECT_LT(t.columns[e][last + 1], t.columns[e][first - 1] - 0.01) << "impact at row " << first;
+  }
+  std::size_t slipping = 0;
+  for (std::size_t i = 0; i < t.rows(); ++i) {
+    EXPECT_LE(t.columns[fy][i] * t.columns[sy][i], 0.0) << "row " << i;
+    if (t.columns[fn][i] > 0.0 && t.columns[sy][i] != 0.0) {
+      ++slipping;
+      EXPECT_LT(t.columns[fy][i] * t.columns[sy][i], 0.0) << "row " << i;
+      // Regularised Coulomb: |ft| = mu fn |vt| / sqrt(vt^2 + v_slip^2) <= mu fn.
+      EXPECT_LE(std::fabs(t.columns[fy][i]), 0.3 * t.columns[fn][i] * (1 + 1e-12)) << "row " << i;
+    }
+  }
+  EXPECT_GE(slipping, 5u) << "rows in contact with the rim sliding";
+}
+
+// The V1 scene itself: first contact at the plane model's instant.  After it, the rim
+// penetrates the block at its edge z = 0, where the geometry's penetrating witness
+// points and normal are inexact (docs/contact.md, Limits): measured there, the normal
+// tilted by up to 2.2e-3 (z) and 1.5e-4 (y) and the witness 2.5e-3 mm off in z, which
+// takes phi 2.4e-5 rad from the plane model's by the end of the second; the face
+// scene above holds 1e-6.
+TEST(CosimContactDynamics, V1SceneFirstContactAtThePlaneModelsInstant) {
+  ct::TempDir d;
+  const Runs r = run_both(d, kV1Script);
+  ASSERT_EQ(r.contact.rows(), 1001u);
+  ASSERT_FALSE(r.contact_events.empty());
+  ASSERT_FALSE(r.plane_events.empty());
+  EXPECT_NEAR(r.contact_events.front(), r.plane_events.front(), 1e-6);
+  const std::size_t pc = ct::column(r.contact, "phi_rad"), pp = ct::column(r.plane, "phi_rad");
+  // Up to first contact (row 149, t = 0.149 s) the geometry is exact apart: measured 2.0e-9 rad.
+  for (std::size_t i = 0; i <= 149; ++i)
+    EXPECT_NEAR(r.contact.columns[pc][i], r.plane.columns[pp][i], 1e-8) << "row " << i;
+}
