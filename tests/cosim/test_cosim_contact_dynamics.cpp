@@ -144,3 +144,87 @@ TEST(CosimContactDynamics, V1SceneFirstContactAtThePlaneModelsInstant) {
   for (std::size_t i = 0; i <= 149; ++i)
     EXPECT_NEAR(r.contact.columns[pc][i], r.plane.columns[pp][i], 1e-8) << "row " << i;
 }
+
+namespace {
+
+// The simulated time of the latest progress line ("bondsim: t = 2.5 / 5 s ..."), or -1.
+double progress_time(const std::string& err) {
+  const auto at = err.rfind("bondsim: t = ");
+  if (at == std::string::npos) return -1.0;
+  return std::stod(err.substr(at + 13));
+}
+
+pid_t visualizer_pid(const std::string& err) {
+  const auto at = err.find("started bondsim-visual (pid ");
+  if (at == std::string::npos) return -1;
+  return static_cast<pid_t>(std::stol(err.substr(at + 28)));
+}
+
+double time_in(const std::string& text, const std::string& after) {
+  const auto at = text.find(after);
+  if (at == std::string::npos) return -1.0;
+  return std::stod(text.substr(at + after.size()));
+}
+
+// Starts the contact pendulum for 5 s on the V1 scene and kills its visualizer once the
+// run has passed t = 2 s: the rod has been resting on the ground since t = 1.64 s
+// (measured), so the loss lands during contact (checked from the rows afterwards).
+std::unique_ptr<ct::Process> lose_visual_in_contact(const ct::TempDir& d, const std::string& on_loss) {
+  auto run = ct::start_bondsim(d, "run",
+                               {"run", kContactModel, "--t-end", "5", "--with-visual", kV1Script, "--visual-timeout",
+                                "60", "--on-visual-loss", on_loss, "--out", d / "r.csv"});
+  const auto deadline = ct::Clock::now() + std::chrono::seconds(60);
+  while (progress_time(run->err()) < 2.0 && ct::Clock::now() < deadline && !run->wait(ct::milliseconds(0)))
+    std::this_thread::sleep_for(ct::milliseconds(20));
+  const pid_t visual = visualizer_pid(run->err());
+  EXPECT_GT(visual, 0) << run->err();
+  EXPECT_GE(progress_time(run->err()), 2.0) << run->err();
+  if (visual > 0) ::kill(visual, SIGKILL);
+  return run;
+}
+
+}  // namespace
+
+TEST(CosimContactDynamics, VisualizerLostInContactStopsTheRun) {
+  ct::TempDir d;
+  auto run = lose_visual_in_contact(d, "stop");
+  EXPECT_EQ(run->exit_code(ct::milliseconds(60000)), 1) << run->err();
+  const std::string err = run->err();
+  EXPECT_NE(err.find("error: lost the visualizer at t = "), std::string::npos) << err;
+  const double lost_at = time_in(err, "lost the visualizer at t = ");
+  EXPECT_GT(lost_at, 2.0) << err;
+  const auto t = bondsim::plot::read_csv(d / "r.csv");
+  ASSERT_GT(t.rows(), 2000u);
+  // In contact when it was lost (resting from 1.64 s: every row from 1.7 s on has a force).
+  const std::size_t fn = ct::column(t, "normal_force_N"), dist = ct::column(t, "Tip_d_mm");
+  for (std::size_t r = 1700; r < t.rows(); ++r) {
+    EXPECT_GT(t.columns[fn][r], 0.0) << "row " << r;
+    EXPECT_TRUE(std::isfinite(t.columns[dist][r])) << "row " << r;
+  }
+}
+
+// Continuing without the visualizer: the received columns are NaN from the loss on, and
+// the contact keeps the witness point of the last answer, tracked with the rod: the force
+// goes on (the rod keeps resting on the ground), it does not drop to zero.
+TEST(CosimContactDynamics, VisualizerLostInContactAndTheRunContinues) {
+  ct::TempDir d;
+  auto run = lose_visual_in_contact(d, "continue");
+  ASSERT_EQ(run->exit_code(ct::milliseconds(60000)), 0) << run->err();
+  const std::string err = run->err();
+  EXPECT_NE(err.find("warning: lost the visualizer at t = "), std::string::npos) << err;
+  const double lost_at = time_in(err, "lost the visualizer at t = ");
+  EXPECT_GT(lost_at, 2.0) << err;
+  const auto t = bondsim::plot::read_csv(d / "r.csv");
+  ASSERT_EQ(t.rows(), 5001u);
+  const std::size_t fn = ct::column(t, "normal_force_N"), dist = ct::column(t, "Tip_d_mm");
+  const std::size_t pen = ct::column(t, "penetration_mm"), phi = ct::column(t, "phi_rad");
+  const auto lost_row = static_cast<std::size_t>(std::lround(lost_at * 1000.0));
+  const double resting = t.columns[phi][lost_row - 1];
+  for (std::size_t r = lost_row; r < t.rows(); ++r) {
+    EXPECT_TRUE(std::isnan(t.columns[dist][r])) << "row " << r;
+    EXPECT_GT(t.columns[fn][r], 0.0) << "row " << r;
+    EXPECT_GT(t.columns[pen][r], 0.0) << "row " << r;
+    // Resting: measured within 6.3e-11 rad of the angle at the loss (a loss at 3.57 s).
+    EXPECT_NEAR(t.columns[phi][r], resting, 1e-6) << "row " << r;
+  }
+}
