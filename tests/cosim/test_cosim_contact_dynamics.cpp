@@ -39,14 +39,18 @@ struct Runs {
   std::vector<double> contact_events, plane_events;
 };
 
-Runs run_both(const ct::TempDir& d, const std::string& script) {
+Runs run_both(const ct::TempDir& d, const std::string& script, const std::vector<std::string>& sets = {}) {
   Runs r;
-  auto c = ct::start_bondsim(d, "contact",
-                             {"run", kContactModel, "--with-visual", script, "--out", d / "c.csv", "--events",
-                              d / "c_events.csv"});
-  auto p = ct::start_bondsim(d, "plane",
-                             {"run", kPlaneModel, "--set", "contact_offset=0.01084", "--out", d / "p.csv", "--events",
-                              d / "p_events.csv"});
+  std::vector<std::string> c_args{"run", kContactModel, "--with-visual", script, "--out", d / "c.csv", "--events",
+                                  d / "c_events.csv"};
+  std::vector<std::string> p_args{"run", kPlaneModel, "--set", "contact_offset=0.01084", "--out", d / "p.csv",
+                                  "--events", d / "p_events.csv"};
+  for (const std::string& s : sets) {
+    c_args.insert(c_args.end(), {"--set", s});
+    p_args.insert(p_args.end(), {"--set", s});
+  }
+  auto c = ct::start_bondsim(d, "contact", c_args);
+  auto p = ct::start_bondsim(d, "plane", p_args);
   EXPECT_EQ(c->exit_code(), 0) << c->err();
   EXPECT_EQ(p->exit_code(), 0) << p->err();
   r.contact = bondsim::plot::read_csv(d / "c.csv");
@@ -95,6 +99,29 @@ TEST(CosimContactDynamics, BouncesAsThePlaneModelOnTheSameRimPoint) {
   ASSERT_FALSE(r.plane_events.empty());
   EXPECT_NEAR(r.contact_events.front(), r.plane_events.front(), 1e-6);
   EXPECT_NEAR(r.contact_events.front(), 0.14917787, 1e-7) << "the plane model's own first contact";
+}
+
+// Hunt-Crossley (k d^1.5 (1 + D d'), k = 1e8 N/m^1.5, D = 0.3 s/m) in both models.
+TEST(CosimContactDynamics, HuntCrossleyBouncesAsThePlaneModel) {
+  ct::TempDir d;
+  const Runs r =
+      run_both(d, kFaceScript, {"ground.hunt_crossley=1", "ground.D=0.3", "k_contact=1e8"});
+  ASSERT_EQ(r.contact.rows(), 1001u);
+  ASSERT_EQ(r.plane.rows(), 1001u);
+  const std::size_t pc = ct::column(r.contact, "phi_rad"), pp = ct::column(r.plane, "phi_rad");
+  const std::size_t e = ct::column(r.contact, "energy_J");
+  double worst = 0.0;
+  for (std::size_t i = 0; i < r.contact.rows(); ++i)
+    worst = std::max(worst, std::fabs(r.contact.columns[pc][i] - r.plane.columns[pp][i]));
+  EXPECT_LT(worst, 1e-6);  // measured 4.4e-7 rad
+  EXPECT_EQ(impacts(r.contact).size(), 9u) << "the plane model's: measured 9 runs of contact rows";
+  EXPECT_EQ(impacts(r.contact), impacts(r.plane));
+  ASSERT_FALSE(r.contact_events.empty());
+  ASSERT_FALSE(r.plane_events.empty());
+  EXPECT_NEAR(r.contact_events.front(), r.plane_events.front(), 1e-6);  // measured 8.5e-10 s
+  // With its elastic energy k d^2.5 / 2.5 counted the total never grows (measured 1.9e-10 J a row).
+  for (std::size_t i = 1; i < r.contact.rows(); ++i)
+    EXPECT_LE(r.contact.columns[e][i], r.contact.columns[e][i - 1] + 1e-9) << "row " << i;
 }
 
 TEST(CosimContactDynamics, EnergyNeverGrowsAndFrictionOpposesSlip) {
