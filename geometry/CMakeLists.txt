@@ -19,6 +19,8 @@ add_library(bondsim_geometry_collision
   collision/manifold.cpp
   collision/fcl_shape.cpp
   collision/pair_query.cpp
+  collision/support.cpp
+  collision/convex_penetration.cpp
 )
 target_include_directories(bondsim_geometry_collision PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bondsim_geometry_collision PUBLIC bondsim_geometry fcl Eigen3::Eigen)

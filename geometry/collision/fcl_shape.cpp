@@ -81,6 +81,7 @@ FclShape make_fcl_shape(const CollisionShape& shape) {
   out.local = shape.local;
   out.source = shape.source;
   out.is_mesh = std::holds_alternative<MeshShape>(shape.geometry);
+  out.exact = shape.geometry;
   out.geometry = std::visit([&](const auto& g) { return make(g, shape.source); }, shape.geometry);
   out.geometry->computeLocalAABB();
   return out;

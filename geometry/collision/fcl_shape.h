@@ -17,6 +17,7 @@ struct FclShape {
   Eigen::Isometry3d local = Eigen::Isometry3d::Identity();  // shape frame in the body frame
   bool is_mesh = false;
   std::string source;
+  ShapeGeometry exact;  // the shape as plain data, for the support-function queries
 };
 
 // Throws std::invalid_argument for geometry FCL cannot hold (a non-positive size, a

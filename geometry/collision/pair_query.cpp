@@ -7,6 +7,7 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
+#include "geometry/collision/convex_penetration.h"
 #include "geometry/collision/manifold.h"
 
 namespace bondsim::geometry {
@@ -16,6 +17,12 @@ namespace {
 // Enough for every triangle pair of two meshes resting on each other (FCL stops
 // collecting at this count); the manifold keeps four of them.
 constexpr std::size_t kMaxContacts = 100000;
+
+// How far below GJK's distance the support-function gap may be and still be taken as
+// the same minimum (script units, mm): GJK (tolerance kDistanceTolerance) was measured
+// 8.8e-9 mm off on the pendulum apart, but 2.2e-6 mm off within 1e-6 mm of touching (a
+// tilted cylinder on a box); another basin's gap differs by far more.
+constexpr double kPolishAgreement = 1e-4;
 
 struct ShapePairResult {
   double distance = std::numeric_limits<double>::infinity();
@@ -35,12 +42,11 @@ Eigen::Isometry3d call_frame(const FclShape& a, const Eigen::Isometry3d& ta, con
 }
 
 // FCL 0.7 computes the contacts of these primitive pairs in closed form (box-box
-// clips faces and gives up to 8 points with exact depths); every other primitive pair
-// goes through its GJK/EPA, whose depth was measured wrong by up to 99% on the
-// pendulum's cylinder against the ground block (0.03 mm for 2.09 mm; its direction was
-// right to 3e-6).  FCL's libccd signed distance is exact there but aborts the process
-// on an assertion inside libfcl for some penetrating cylinders and cones on a box, so
-// those pairs take separating_depth below.
+// clips faces and gives up to 8 points with exact depths).  Every other primitive pair
+// would go through its GJK/EPA, whose depth was measured wrong by up to 99% on the
+// pendulum's cylinder against the ground block (0.03 mm for 2.09 mm), and whose libccd
+// signed distance aborts the process on an assertion inside libfcl for some penetrating
+// cylinders and cones on a box: those pairs take convex_contact (support functions).
 bool closed_form_collide(const FclShape& a, const FclShape& b) {
   const auto ta = a.geometry->getNodeType();
   const auto tb = b.geometry->getNodeType();
@@ -50,107 +56,6 @@ bool closed_form_collide(const FclShape& a, const FclShape& b) {
                                      o == fcl::GEOM_CYLINDER || o == fcl::GEOM_CAPSULE);
   };
   return sphere_with(ta, tb) || sphere_with(tb, ta);
-}
-
-// Bounds of a shape's support along n: its local bounding box's corners, placed.
-void support_range(const FclShape& s, const fcl::Transform3d& t, const Eigen::Vector3d& n,
-                   double& lo, double& hi) {
-  const auto& box = s.geometry->aabb_local;
-  lo = std::numeric_limits<double>::infinity();
-  hi = -lo;
-  for (int i = 0; i < 8; ++i) {
-    const Eigen::Vector3d corner((i & 1) ? box.max_.x() : box.min_.x(),
-                                 (i & 2) ? box.max_.y() : box.min_.y(),
-                                 (i & 4) ? box.max_.z() : box.min_.z());
-    const double v = (t * corner).dot(n);
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-}
-
-// The penetration of two convex primitives from FCL's exact distance.  Moved back
-// against a direction n by s (A's placement shifted by -s n), the two separate once s
-// passes their overlap along n; the least such s, found by bisection and a secant step
-// on FCL's distance (exact when apart), is a translation that separates them, so an
-// upper bound of the penetration depth, reached along the best direction.  The
-// directions tried: FCL's EPA normal, whose direction is good where its depth is not,
-// then the normal of the nearest points found, a few times; the least s wins, with the
-// witness points found there (A's moved back).
-struct Separation {
-  double s = std::numeric_limits<double>::infinity();
-  Eigen::Vector3d on_a = Eigen::Vector3d::Zero();
-  Eigen::Vector3d on_b = Eigen::Vector3d::Zero();
-  Eigen::Vector3d next = Eigen::Vector3d::Zero();
-};
-
-Separation separate_along(const FclShape& a, const fcl::Transform3d& fa, const FclShape& b,
-                          const fcl::Transform3d& fb, const Eigen::Vector3d& n) {
-  fcl::DistanceRequestd req;
-  req.enable_nearest_points = true;
-  req.gjk_solver_type = fcl::GST_INDEP;
-  req.distance_tolerance = kDistanceTolerance;
-  auto apart = [&](double s, fcl::DistanceResultd& res) {
-    fcl::Transform3d moved = fa;
-    moved.pretranslate(-s * n);
-    res = fcl::DistanceResultd();
-    fcl::distance(a.geometry.get(), moved, b.geometry.get(), fb, req, res);
-    return res.min_distance > 0 && (res.nearest_points[1] - res.nearest_points[0]).norm() > 0;
-  };
-  double a_lo = 0, a_hi = 0, b_lo = 0, b_hi = 0;
-  support_range(a, fa, n, a_lo, a_hi);
-  support_range(b, fb, n, b_lo, b_hi);
-  const double extent = std::max(a_hi - a_lo, b_hi - b_lo);
-  const double fine = 1e-12 * extent;  // the gap left at the separating s
-  double inside = 0, outside = std::max(a_hi - b_lo, 0.0) + 1e-6 * extent;
-  Separation out;
-  fcl::DistanceResultd res;
-  if (!apart(outside, res)) return out;
-  for (int step = 0; step < 100 && res.min_distance > fine && outside - inside > fine; ++step) {
-    const Eigen::Vector3d gap = res.nearest_points[1] - res.nearest_points[0];
-    // Secant step: the gap closes at n . gap-direction per unit of s (flat contact).
-    const double rate = std::max(n.dot(gap.normalized()), 1e-3);
-    const double guess = outside - res.min_distance / rate;
-    const double trial = guess > inside && guess < outside ? guess : 0.5 * (inside + outside);
-    fcl::DistanceResultd at;
-    if (apart(trial, at)) {
-      outside = trial;
-      res = at;
-    } else {
-      inside = trial;
-    }
-  }
-  const Eigen::Vector3d gap = res.nearest_points[1] - res.nearest_points[0];
-  out.s = outside;  // apart by at most `fine` there: an upper bound, not a guess
-  out.on_a = res.nearest_points[0] + outside * n;
-  out.on_b = res.nearest_points[1];
-  out.next = gap.normalized();
-  return out;
-}
-
-ContactPoint separating_depth(const FclShape& a, const fcl::Transform3d& fa, const FclShape& b,
-                              const fcl::Transform3d& fb, const Eigen::Vector3d& epa_normal,
-                              const Eigen::Isometry3d& frame) {
-  Separation best;
-  Eigen::Vector3d best_n = epa_normal;
-  // The EPA normal's sign was seen both ways on the pendulum's rod: both are tried.
-  for (const Eigen::Vector3d& start : {Eigen::Vector3d(epa_normal), Eigen::Vector3d(-epa_normal)}) {
-    Eigen::Vector3d n = start;
-    for (int k = 0; k < 4; ++k) {
-      const Separation sep = separate_along(a, fa, b, fb, n);
-      if (sep.s < best.s) {
-        best = sep;
-        best_n = n;
-      }
-      if (!std::isfinite(sep.s) || (sep.next - n).norm() < 1e-12) break;
-      n = sep.next;
-    }
-  }
-  ContactPoint p;
-  p.distance = std::isfinite(best.s) ? -best.s : 0;
-  p.on_a = frame * best.on_a;
-  p.on_b = frame * best.on_b;
-  p.normal = frame.linear() * best_n;
-  return p;
 }
 
 // FCL 0.7 (GST_INDEP) contact conventions, measured (tests/geometry/test_contact_pairs
@@ -195,6 +100,7 @@ ShapePairResult query_shapes(const FclShape& a, const Eigen::Isometry3d& pose_a,
   dreq.distance_tolerance = kDistanceTolerance;
   fcl::DistanceResultd dres;
   fcl::distance(a.geometry.get(), fa, b.geometry.get(), fb, dreq, dres);
+  const bool by_support = !a.is_mesh && !b.is_mesh && !closed_form_collide(a, b);
   if (dres.min_distance > 0) {
     r.distance = dres.min_distance;
     r.nearest.distance = dres.min_distance;
@@ -202,25 +108,29 @@ ShapePairResult query_shapes(const FclShape& a, const Eigen::Isometry3d& pose_a,
     r.nearest.on_b = frame * dres.nearest_points[1];
     const Eigen::Vector3d d = r.nearest.on_b - r.nearest.on_a;
     if (d.norm() > 0) r.nearest.normal = d.normalized();
+  }
+  if (by_support) {
+    // The support functions (convex_penetration.h), with GJK's normal as one more
+    // candidate: exact to rounding on both sides of touching, and never above the true
+    // signed distance, so taken unless GJK found the shapes farther apart by more than
+    // its own error (another basin of the refinement; GJK's answer stands then).
+    const ContactPoint exact = convex_contact(a.exact, ta, b.exact, tb,
+                                              dres.min_distance > 0 ? r.nearest.normal
+                                                                    : Eigen::Vector3d::Zero());
+    if (dres.min_distance > 0 && exact.distance < dres.min_distance - kPolishAgreement) return r;
+    r.distance = exact.distance;
+    if (exact.distance > 0) r.nearest = exact;
+    else r.contacts.push_back(exact);
     return r;
   }
+  if (dres.min_distance > 0) return r;
 
   fcl::CollisionRequestd creq(kMaxContacts, true);
   creq.gjk_solver_type = fcl::GST_INDEP;
   fcl::CollisionResultd cres;
   fcl::collide(a.geometry.get(), fa, b.geometry.get(), fb, creq, cres);
-  const bool refine = !a.is_mesh && !b.is_mesh && !closed_form_collide(a, b);
-  for (std::size_t i = 0; i < cres.numContacts(); ++i) {
-    if (refine) {
-      // The call frame is A's: FCL's EPA normal is in it already.
-      const Eigen::Vector3d n = cres.getContact(i).normal;
-      if (n.norm() > 0) {
-        r.contacts.push_back(separating_depth(a, fa, b, fb, n.normalized(), frame));
-        continue;
-      }
-    }
+  for (std::size_t i = 0; i < cres.numContacts(); ++i)
     r.contacts.push_back(from_fcl_contact(cres.getContact(i), a, b, frame));
-  }
   if (r.contacts.empty()) {
     // Touching with no overlap to report: one point at distance 0, the normal from A's
     // shape centre towards B's (the surfaces meet, their nearest points coincide).

@@ -5,14 +5,15 @@
 //
 // Every shape of A is queried against every shape of B:
 //   - separated (FCL distance > 0): the nearest points, normal along them;
-//   - penetrating or touching (distance <= 0; FCL's mesh distance gives -1 or 0 there,
-//     with no depth): FCL collide with contacts, each point's distance = -depth, for
-//     meshes and for the primitive pairs FCL solves in closed form (box-box,
-//     sphere-box, sphere-sphere, sphere-cylinder); for the other primitive pairs FCL's
-//     EPA gives the direction and FCL's distance the depth, as the least separating
-//     translation (pair_query.cpp; measured 1e-9 mm for a cone or frustum on a face,
-//     2.6e-4 mm for the pendulum's rod rim on the ground block's edge, where GJK's
-//     distance near zero decides).
+//   - the primitive pairs FCL solves in closed form (box-box, sphere-box, sphere-sphere,
+//     sphere-cylinder), penetrating or touching (FCL distance <= 0): FCL collide with
+//     contacts, each point's distance = -depth; meshes likewise (FCL's mesh distance
+//     gives -1 or 0 there, with no depth);
+//   - every other primitive pair (a cylinder, cone or convex shape against a box,
+//     cylinder, cone or convex), on both sides of touching: one point from the support
+//     functions (convex_penetration.h), exact to rounding, with GJK's normal as one more
+//     candidate when apart (GJK's answer stands if it is farther apart by more than its
+//     error: the support-function gap is never above the true distance).
 // FCL 0.7's conventions differ by path (see pair_query.cpp); this file turns them into
 // one: depth >= 0, normal from A to B in the root frame, on_a the deepest point of A
 // (inside B), on_b the deepest point of B, on_b = on_a - depth * normal.

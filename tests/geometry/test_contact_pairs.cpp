@@ -4,7 +4,7 @@
 // witness points on the surfaces, the four corners of a box resting on a face, the
 // margin.  Exact shapes are compared at 1e-9 mm (FCL's distance tolerance, set to
 // 1e-9); penetration depths from FCL's closed-form box-box and sphere-box and from the
-// libccd signed distance came out exact to 1e-9 mm here too.
+// support functions (the other primitive pairs) came out exact to 1e-9 mm here too.
 
 #include <gtest/gtest.h>
 
@@ -132,9 +132,8 @@ TEST(ContactPairs, CylinderLyingOnTheGround) {
     at.translation().z() = 10 + gap;
     const auto r = bg::query_contacts({cyl}, at, {ground()}, Isometry3d::Identity(), 0);
     ASSERT_GE(r.size(), 1u) << gap;
-    // Penetrating, a cylinder on a box takes the separating translation: measured
-    // 2.3e-8 mm off here (the GJK distance near zero decides it), 1e-7 allowed.
-    const double tol = gap > 0 ? kTol : 1e-7;
+    // A cylinder on a box takes the support functions on both sides (exact to rounding).
+    const double tol = kTol;
     EXPECT_NEAR(r[0].distance, gap, tol) << gap;
     expect_near(r[0].normal, -Vector3d::UnitZ(), 1e-9);
     EXPECT_NEAR(r[0].on_a.z(), gap, tol);  // the cylinder's lowest line
@@ -212,7 +211,7 @@ TEST(ContactPairs, BadInput) {
 TEST(ContactPairs, ConeAndConvexStandingInTheGround) {
   // A pointed cone (radius 10, height 30) on its base, and a convex square frustum,
   // 0.5 mm into the ground: the depth is 0.5, the normal straight down.  These pairs
-  // take the separating translation (pair_query.cpp); measured error 3e-8 mm here.
+  // take the support functions (convex_penetration.h): exact to rounding.
   bg::ConvexShape frustum;
   for (const double z : {0.0, 12.0})
     for (const auto& [x, y] : {std::pair{1.0, 1.0}, {-1.0, 1.0}, {-1.0, -1.0}, {1.0, -1.0}})
@@ -223,10 +222,10 @@ TEST(ContactPairs, ConeAndConvexStandingInTheGround) {
   for (const auto& [s, lift] : shapes) {
     const auto r = bg::query_contacts({s}, pose({3, 1, lift - 0.5}, 0.2), {ground()}, Isometry3d::Identity(), 0);
     ASSERT_GE(r.size(), 1u);
-    EXPECT_NEAR(r[0].distance, -0.5, 1e-6);
-    std::printf("separating translation: depth error %.3g mm\n", std::abs(r[0].distance + 0.5));
-    expect_near(r[0].normal, -Vector3d::UnitZ(), 1e-6);
-    EXPECT_NEAR(r[0].on_b.z(), 0.0, 1e-6);
-    EXPECT_NEAR(r[0].on_a.z(), -0.5, 1e-6);
+    EXPECT_NEAR(r[0].distance, -0.5, kTol);
+    std::printf("support functions: depth error %.3g mm\n", std::abs(r[0].distance + 0.5));
+    expect_near(r[0].normal, -Vector3d::UnitZ(), kTol);
+    EXPECT_NEAR(r[0].on_b.z(), 0.0, kTol);
+    EXPECT_NEAR(r[0].on_a.z(), -0.5, kTol);
   }
 }

@@ -77,17 +77,51 @@ TEST(ContactsPendulum, ExactCylinderAgainstTheClosedFormAt1000Poses) {
     if (d < 0) ++penetrating;
   }
   EXPECT_GT(penetrating, 50);
-  // Separated (FCL's GJK at tolerance 1e-9): measured 8.8e-9 mm worst.
+  // Both sides come from the support functions (geometry/collision/convex_penetration.h):
+  // the block's face normal is the exact minimiser, so the depth and the gap are the
+  // closed form to rounding (measured 2.6e-13 mm on both sides; separated, GJK's answer
+  // polished by them) and the normal is +x to rounding.  The 1e-6 mm, and 1e-9
+  // for the normal.
   EXPECT_LT(worst_apart, 1e-6);
-  // Penetrating (the separating translation; the rim point lies on the block's edge
-  // z = 0, where GJK's distance near zero decides): measured 2.6e-4 mm worst, and the
-  // normal tilted by up to 0.026.  This misses the 1e-6 mm the separated poses meet
-  // (docs/contact.md, limits); 5e-4 mm and 0.05 stated to catch a worse regression.
-  EXPECT_LT(worst_inside, 5e-4);
+  EXPECT_LT(worst_inside, 1e-6);
   EXPECT_LT(worst_face, 1e-6);
-  EXPECT_LT(worst_normal, 0.05);
+  EXPECT_LT(worst_normal, 1e-9);
   std::printf("exact cylinder: worst distance error %.3g mm apart, %.3g mm penetrating, normal %.3g, "
               "face %.3g mm\n", worst_apart, worst_inside, worst_normal, worst_face);
+}
+
+TEST(ContactsPendulum, DistanceIsContinuousThroughTouching) {
+  // The touching angle q0 (closed form d(q0) = 0, by bisection on [-10, -5] degrees,
+  // where d goes from -10.7 to +76 mm), then poses from 1e-6 rad apart to 1e-6 rad
+  // penetrating, a few of them within rounding of touching: the query against the
+  // closed form on both sides, to 1e-9 mm (the separated side is GJK polished by the
+  // support functions, the penetrating side the support functions alone; a step at
+  // touching between the two would show here).
+  const bv::Scene scene = build(bt::read_text(bt::paper_script("impact_pendulum_v1_contact.scn")));
+  const bv::SceneContacts contacts(scene);
+  double lo = -10 * kDeg, hi = -5 * kDeg;  // d(lo) < 0 < d(hi)
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (closed_form(mid) < 0 ? lo : hi) = mid;
+  }
+  const double q0 = 0.5 * (lo + hi);
+  int apart = 0, inside = 0;
+  double worst = 0;
+  for (int k = -40; k <= 40; ++k) {
+    const double step = k == 0 ? 0 : std::copysign(1e-6 * std::pow(10.0, -std::abs(k) / 5.0), k);
+    const double q = q0 + step;  // k < 0: q < q0, deeper
+    bv::Pose pose(1);
+    pose << q;
+    const auto points = contacts.query(0, pose);
+    ASSERT_EQ(points.size(), 1u);
+    const double d = closed_form(q);
+    worst = std::max(worst, std::abs(points[0].distance - d));
+    EXPECT_NEAR(points[0].distance, d, 1e-9) << "q - q0 = " << step;
+    (d > 0 ? apart : inside) += 1;
+  }
+  EXPECT_GT(apart, 10);
+  EXPECT_GT(inside, 10);
+  std::printf("through touching: worst distance error %.3g mm\n", worst);
 }
 
 TEST(ContactsPendulum, FacetedCylinderPartWithinItsFacetingBound) {

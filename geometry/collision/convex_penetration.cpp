@@ -1,0 +1,303 @@
+#include "geometry/collision/convex_penetration.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "geometry/collision/support.h"
+
+namespace bondsim::geometry {
+
+namespace {
+
+using Eigen::Vector3d;
+
+// The directions a shape contributes to the separating-axis set, in its own frame.
+struct Axes {
+  std::vector<Vector3d> faces;  // face normals (one sign; both are tried)
+  std::vector<Vector3d> edges;  // edge directions
+};
+
+void add_axes(const BoxShape&, Axes& out) {
+  for (int i = 0; i < 3; ++i) {
+    out.faces.push_back(Vector3d::Unit(i));
+    out.edges.push_back(Vector3d::Unit(i));
+  }
+}
+void add_axes(const SphereShape&, Axes&) {}
+void add_axes(const CylinderShape&, Axes& out) {
+  out.faces.push_back(Vector3d::UnitZ());
+  out.edges.push_back(Vector3d::UnitZ());
+}
+void add_axes(const ConeShape&, Axes& out) {
+  out.faces.push_back(Vector3d::UnitZ());
+  out.edges.push_back(Vector3d::UnitZ());
+}
+void add_axes(const ConvexShape& c, Axes& out) {
+  for (const auto& face : c.faces) {
+    // Newell's normal: exact for a planar face whatever its first corners.
+    Vector3d n = Vector3d::Zero();
+    for (std::size_t i = 0; i < face.size(); ++i) {
+      const Vector3d& p = c.vertices[static_cast<std::size_t>(face[i])];
+      const Vector3d& q = c.vertices[static_cast<std::size_t>(face[(i + 1) % face.size()])];
+      n += p.cross(q);
+      const Vector3d e = q - p;
+      if (e.norm() > 0) out.edges.push_back(e.normalized());
+    }
+    if (n.norm() > 0) out.faces.push_back(n.normalized());
+  }
+}
+void add_axes(const MeshShape&, Axes&) {
+  throw std::invalid_argument("convex_contact: a triangle mesh, expected a convex primitive");
+}
+
+Axes axes_in(const ShapeGeometry& g, const Eigen::Matrix3d& rotation) {
+  Axes local;
+  std::visit([&](const auto& s) { add_axes(s, local); }, g);
+  for (auto& v : local.faces) v = rotation * v;
+  for (auto& v : local.edges) v = rotation * v;
+  return local;
+}
+
+enum class Origin { face_of_a, face_of_b, other };
+
+struct Candidate {
+  Vector3d n = Vector3d::UnitX();
+  double f = std::numeric_limits<double>::infinity();
+  Vector3d sa = Vector3d::Zero();  // A's support point along n
+  Vector3d sb = Vector3d::Zero();  // B's support point along -n
+  Origin origin = Origin::other;
+};
+
+class Overlap {
+ public:
+  Overlap(const ShapeGeometry& a, const Eigen::Isometry3d& ta, const ShapeGeometry& b,
+          const Eigen::Isometry3d& tb)
+      : a_(a), b_(b), ta_(ta), tb_(tb) {}
+
+  Candidate at(const Vector3d& n, Origin origin) const {
+    Candidate c;
+    c.n = n;
+    c.origin = origin;
+    c.sa = ta_ * support_point(a_, ta_.linear().transpose() * n);
+    c.sb = tb_ * support_point(b_, -(tb_.linear().transpose() * n));
+    c.f = n.dot(c.sa - c.sb);
+    return c;
+  }
+
+  // Descent on the unit sphere by gradient sampling: f is a support function, smooth
+  // where both supports are unique and kinked where one jumps (a box's, a polytope's, a
+  // cylinder's cap, across a face or an edge), and the minimiser often sits on a kink
+  // (a sphere at a box's edge: n perpendicular to the edge).  The gradient of f at a
+  // direction m is the support point w(m) = sa - sb of A - B; its part tangent to the
+  // sphere at n, sampled at n and at four directions eps away, spans the gradients
+  // near n, and the least vector of their convex hull is the steepest descent that
+  // holds across the kinks within eps (zero when n is stationary there).  A step along
+  // it is kept when it lowers f by the Armijo fraction; eps shrinks when n is
+  // eps-stationary or no step lowers f, down to 1e-12 rad.
+  Candidate refine(Candidate c) const {
+    // Any fixed direction off the usual axes: a sample must not fall on a kink.
+    const Vector3d skew = Vector3d(0.3141592653589793, 0.5772156649015329, 0.7548776662466927);
+    double t = 0;
+    double eps = 1e-3;
+    for (int iteration = 0; iteration < 300 && eps >= 1e-12; ++iteration) {
+      Vector3d t1 = c.n.cross(skew);
+      if (t1.norm() < 1e-6) t1 = c.n.cross(Vector3d::UnitX());
+      t1.normalize();
+      const Vector3d t2 = c.n.cross(t1);
+      std::array<Eigen::Vector2d, 5> tangent;
+      const Vector3d w0 = c.sa - c.sb;
+      tangent[0] = {w0.dot(t1), w0.dot(t2)};
+      for (int k = 0; k < 4; ++k) {
+        const Vector3d dir = (k & 1 ? -1.0 : 1.0) * (k < 2 ? t1 : t2);
+        const Candidate s = at((c.n + eps * dir).normalized(), Origin::other);
+        const Vector3d w = s.sa - s.sb;
+        tangent[static_cast<std::size_t>(k + 1)] = {w.dot(t1), w.dot(t2)};
+      }
+      const Eigen::Vector2d g2 = least_in_hull(tangent);
+      const Vector3d g = g2.x() * t1 + g2.y() * t2;
+      const double gn = g.norm();
+      const double wn = w0.norm();
+      if (!(gn > 1e-12 * wn)) {
+        eps *= 1e-2;
+        continue;
+      }
+      if (t == 0) t = 1 / wn;
+      bool lowered = false;
+      while (t * gn > 1e-3 * eps) {
+        const Candidate trial = at((c.n - t * g).normalized(), Origin::other);
+        if (trial.f <= c.f - 1e-4 * t * gn * gn) {
+          c = trial;
+          lowered = true;
+          break;
+        }
+        t *= 0.5;
+      }
+      if (lowered) {
+        t *= 2;
+      } else {
+        eps *= 1e-2;
+        t = eps / gn;
+      }
+    }
+    return ridge_polish(c);
+  }
+
+ private:
+  // The descent zig-zags across a ridge of f (where one support jumps between two
+  // points w1 and w2, f kinks along the great circle n . (w1 - w2) = 0: a curved shape at
+  // a box's edge) and stops ~1e-7 rad short.  So: when the supports around n jump, the
+  // minimum along that great circle, by bisection on its slope over +-1e-3 rad, replaces n if
+  // it is lower.
+  Candidate ridge_polish(const Candidate& c) const {
+    const Vector3d skew = Vector3d(0.3141592653589793, 0.5772156649015329, 0.7548776662466927);
+    const Vector3d t1 = c.n.cross(skew).normalized();
+    const Vector3d t2 = c.n.cross(t1);
+    // The jump of one shape's support (the other's moves a little between the samples
+    // and would tilt the ridge).
+    Vector3d jump = Vector3d::Zero();
+    std::array<Candidate, 4> w;
+    for (int k = 0; k < 4; ++k) {
+      const Vector3d dir = (k & 1 ? -1.0 : 1.0) * (k < 2 ? t1 : t2);
+      w[static_cast<std::size_t>(k)] = at((c.n + 1e-6 * dir).normalized(), Origin::other);
+    }
+    for (std::size_t i = 0; i < w.size(); ++i)
+      for (std::size_t j = i + 1; j < w.size(); ++j)
+        for (const Vector3d& d : {Vector3d(w[i].sa - w[j].sa), Vector3d(w[i].sb - w[j].sb)})
+          if (d.norm() > jump.norm()) jump = d;
+    const double scale = (c.sa - c.sb).norm() + 1;
+    if (!(jump.norm() > 1e-6 * scale)) return c;
+    const Vector3d axis = jump.normalized();
+    Vector3d p = c.n - c.n.dot(axis) * axis;  // n moved onto the ridge
+    if (!(p.norm() > 0.5)) return c;
+    p.normalize();
+    const Vector3d q = axis.cross(p);
+    auto on_ridge = [&](double theta) {
+      return at(std::cos(theta) * p + std::sin(theta) * q, Origin::other);
+    };
+    // Along the ridge the jump is across it, so both supports give the same slope
+    // dF/dtheta = (dn/dtheta) . w: its zero, by bisection, to rounding (f itself is flat
+    // there to second order and would fix theta only to ~1e-7).
+    auto slope = [&](double theta, Candidate& at_theta) {
+      at_theta = on_ridge(theta);
+      return (-std::sin(theta) * p + std::cos(theta) * q).dot(at_theta.sa - at_theta.sb);
+    };
+    double lo = -1e-3, hi = 1e-3;
+    Candidate f1, f2;
+    if (!(slope(lo, f1) < 0 && slope(hi, f2) > 0)) return c;
+    for (int i = 0; i < 80 && hi - lo > 1e-15; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      Candidate fm;
+      (slope(mid, fm) < 0 ? lo : hi) = mid;
+      (fm.n.dot(p) > 0 ? f1 : f2) = fm;
+    }
+    f1 = on_ridge(0.5 * (lo + hi));
+    f2 = f1;
+    const Candidate r = f1.f < f2.f ? f1 : f2;
+    // The root is kept when f agrees to rounding: f cannot tell the two apart, the slope can.
+    return r.f <= c.f + 64 * std::numeric_limits<double>::epsilon() * scale ? r : c;
+  }
+
+  // The least vector of the convex hull of a few points of the plane.
+  static Eigen::Vector2d least_in_hull(const std::array<Eigen::Vector2d, 5>& p) {
+    auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
+    const std::size_t n = p.size();
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j)
+        for (std::size_t k = j + 1; k < n; ++k) {
+          const double a = cross(p[i], p[j]), b = cross(p[j], p[k]), c = cross(p[k], p[i]);
+          if ((a >= 0 && b >= 0 && c >= 0) || (a <= 0 && b <= 0 && c <= 0)) {
+            if (std::abs(a) + std::abs(b) + std::abs(c) > 0) return Eigen::Vector2d::Zero();
+          }
+        }
+    Eigen::Vector2d best = p[0];
+    for (std::size_t i = 0; i < n; ++i) {
+      if (p[i].squaredNorm() < best.squaredNorm()) best = p[i];
+      for (std::size_t j = i + 1; j < n; ++j) {
+        const Eigen::Vector2d e = p[j] - p[i];
+        const double len2 = e.squaredNorm();
+        if (!(len2 > 0)) continue;
+        const double u = -p[i].dot(e) / len2;
+        if (u <= 0 || u >= 1) continue;
+        const Eigen::Vector2d q = p[i] + u * e;
+        if (q.squaredNorm() < best.squaredNorm()) best = q;
+      }
+    }
+    return best;
+  }
+
+  const ShapeGeometry& a_;
+  const ShapeGeometry& b_;
+  const Eigen::Isometry3d& ta_;
+  const Eigen::Isometry3d& tb_;
+};
+
+// The best few candidates are refined: several basins are possible (a rim against an
+// edge has two), the candidates' order says little about which holds the minimum.
+constexpr std::size_t kRefined = 3;
+
+}  // namespace
+
+ContactPoint convex_contact(const ShapeGeometry& a, const Eigen::Isometry3d& pose_a,
+                            const ShapeGeometry& b, const Eigen::Isometry3d& pose_b,
+                            const Vector3d& hint) {
+  if (!has_support(a) || !has_support(b))
+    throw std::invalid_argument("convex_contact: a triangle mesh, expected a convex primitive");
+  const Overlap overlap(a, pose_a, b, pose_b);
+  const Axes axes_a = axes_in(a, pose_a.linear());
+  const Axes axes_b = axes_in(b, pose_b.linear());
+
+  std::array<Candidate, kRefined> best;  // the least f first
+  auto consider = [&](const Vector3d& axis, Origin origin) {
+    for (const double sign : {1.0, -1.0}) {
+      const Candidate c = overlap.at(sign * axis, origin);
+      if (!(c.f < best.back().f)) continue;
+      std::size_t i = best.size() - 1;
+      for (; i > 0 && c.f < best[i - 1].f; --i) best[i] = best[i - 1];
+      best[i] = c;
+    }
+  };
+  for (const auto& n : axes_a.faces) consider(n, Origin::face_of_a);
+  for (const auto& n : axes_b.faces) consider(n, Origin::face_of_b);
+  for (const auto& ea : axes_a.edges)
+    for (const auto& eb : axes_b.edges) {
+      const Vector3d n = ea.cross(eb);
+      const double len = n.norm();
+      if (len > 1e-9) consider(n / len, Origin::other);
+    }
+  if (hint.norm() > 0) consider(hint.normalized(), Origin::other);
+  const Vector3d centres = pose_b.translation() - pose_a.translation();
+  if (centres.norm() > 0) consider(centres.normalized(), Origin::other);
+  if (best.front().f == std::numeric_limits<double>::infinity())
+    consider(Vector3d::UnitZ(), Origin::other);  // two spheres at one centre
+
+  // A refined direction replaces the best candidate only when it is lower by more than
+  // rounding: where the minimum is flat along an arc (a rim on the edge of a face, the
+  // pendulum's rod on its block) the refinement drifts along it by ~1e-8 rad for a gain
+  // of nothing, and the candidate (the face normal) is the exact answer.
+  Candidate least = best.front();
+  const double rounding =
+      64 * std::numeric_limits<double>::epsilon() * (least.sa.norm() + least.sb.norm() + 1);
+  for (const auto& c : best) {
+    if (c.f == std::numeric_limits<double>::infinity()) continue;
+    const Candidate r = overlap.refine(c);
+    if (r.f < least.f - rounding) least = r;
+  }
+
+  ContactPoint p;
+  p.distance = -least.f;
+  p.normal = least.n;
+  if (least.origin == Origin::face_of_a) {
+    p.on_b = least.sb;
+    p.on_a = p.on_b + least.f * least.n;
+  } else {
+    p.on_a = least.sa;
+    p.on_b = p.on_a - least.f * least.n;
+  }
+  return p;
+}
+
+}  // namespace bondsim::geometry
