@@ -24,6 +24,7 @@
 
 #include <fcl/narrowphase/distance.h>
 
+#include "geometry/collision/convex_penetration.h"
 #include "geometry/collision/fcl_shape.h"
 #include "geometry/collision/pair_query.h"
 #include "geometry/meshfile/read_mesh.h"
@@ -84,17 +85,26 @@ void run_case(const Case& c, int rounds, int reps) {
   auto query = [&](const Isometry3d& p) {
     return bg::query_contacts({c.a}, p, {c.b}, Isometry3d::Identity(), 0).front().distance;
   };
-  std::vector<double> base_us, query_us;
+  // The support-function contact alone (convex_penetration.h), for the primitive pairs
+  // that take it: the part of the query that replaces FCL's EPA.
+  const bool primitives = !c.a.is_mesh && !c.b.is_mesh;
+  auto support = [&](const Isometry3d& p) {
+    return bg::convex_contact(c.a.exact, p * c.a.local, c.b.exact, c.b.local).distance;
+  };
+  std::vector<double> base_us, query_us, support_us;
   for (int r = 0; r < rounds; ++r) {
     base_us.push_back(time_per_call(c.poses_a, reps, bare, sink));
     query_us.push_back(time_per_call(c.poses_a, reps, query, sink));
+    if (primitives) support_us.push_back(time_per_call(c.poses_a, reps, support, sink));
   }
   int penetrating = 0;
   for (const auto& p : c.poses_a)
     if (bg::query_contacts({c.a}, p, {c.b}, Isometry3d::Identity(), 0).front().distance <= 0) ++penetrating;
   const double q = median(query_us), b = median(base_us);
-  std::printf("%-34s %6zu poses (%4d penetrating)  query %8.2f us  bare FCL distance %8.2f us  ratio %5.2f%s\n",
-              c.name.c_str(), c.poses_a.size(), penetrating, q, b, q / b, sink == 0.123 ? " " : "");
+  char extra[64] = "";
+  if (primitives) std::snprintf(extra, sizeof extra, "  support functions alone %6.2f us", median(support_us));
+  std::printf("%-34s %6zu poses (%4d penetrating)  query %8.2f us  bare FCL distance %8.2f us  ratio %5.2f%s%s\n",
+              c.name.c_str(), c.poses_a.size(), penetrating, q, b, q / b, extra, sink == 0.123 ? " " : "");
 }
 
 // 1000 poses of A descending through the top face z = 0 of B: from `high` above to
@@ -130,6 +140,15 @@ int main(int argc, char** argv) {
   cases.push_back({"cylinder r10.84 l1000 - box", shape(bg::CylinderShape{10.84, 1000}), ground,
                    sweep(500, 420, Vector3d::Zero())});
   cases.push_back({"cone r10 l30 - box", shape(bg::ConeShape{10, 30}), ground, sweep(40, 10, Vector3d::Zero())});
+  bg::ConvexShape frustum;  // a square frustum, base 16 x 16, top 8 x 8, height 12
+  for (const double z : {-6.0, 6.0})
+    for (const auto& [x, y] : {std::pair{1.0, 1.0}, {-1.0, 1.0}, {-1.0, -1.0}, {1.0, -1.0}})
+      frustum.vertices.emplace_back((z < 0 ? 8 : 4) * x, (z < 0 ? 8 : 4) * y, z);
+  frustum.faces = {{3, 2, 1, 0}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  cases.push_back({"convex frustum 16/8 h12 - box", shape(frustum), ground, sweep(30, -2, Vector3d::Zero())});
+  cases.push_back({"cylinder r10 l40 - cylinder r20 l80", shape(bg::CylinderShape{10, 40}),
+                   shape(bg::CylinderShape{20, 80}, pose(Vector3d(0, 0, -20), std::numbers::pi / 2, Vector3d::UnitX())),
+                   sweep(30, -2, Vector3d::Zero())});
 
   std::printf("primitive pairs (target <= 5 us per pair)\n");
   for (const auto& c : cases) run_case(c, rounds, reps);

@@ -98,7 +98,9 @@ class Overlap {
   // holds across the kinks within eps (zero when n is stationary there).  A step along
   // it is kept when it lowers f by the Armijo fraction; eps shrinks when n is
   // eps-stationary or no step lowers f, down to 1e-12 rad.
-  Candidate refine(Candidate c) const {
+  // `known`, when given, is a minimum found already: a descent that comes within 1e-3
+  // rad of it, no lower, is in its basin and stops there.
+  Candidate refine(Candidate c, const Candidate* known) const {
     // Any fixed direction off the usual axes: a sample must not fall on a kink.
     const Vector3d skew = Vector3d(0.3141592653589793, 0.5772156649015329, 0.7548776662466927);
     double t = 0;
@@ -122,7 +124,7 @@ class Overlap {
       const double gn = g.norm();
       const double wn = w0.norm();
       if (!(gn > 1e-12 * wn)) {
-        eps *= 1e-2;
+        eps *= 1e-3;
         continue;
       }
       if (t == 0) t = 1 / wn;
@@ -136,10 +138,11 @@ class Overlap {
         }
         t *= 0.5;
       }
+      if (lowered && known && c.f >= known->f && (c.n - known->n).norm() < 1e-3) return c;
       if (lowered) {
         t *= 2;
       } else {
-        eps *= 1e-2;
+        eps *= 1e-3;
         t = eps / gn;
       }
     }
@@ -168,6 +171,20 @@ class Overlap {
       for (std::size_t j = i + 1; j < w.size(); ++j)
         for (const Vector3d& d : {Vector3d(w[i].sa - w[j].sa), Vector3d(w[i].sb - w[j].sb)})
           if (d.norm() > jump.norm()) jump = d;
+    // Three or more support points of one shape around n: n is a face normal of it (a
+    // kink in every direction), not on a ridge.
+    auto distinct = [&](auto point) {
+      int count = 0;
+      for (std::size_t i = 0; i < w.size(); ++i) {
+        bool seen = false;
+        for (std::size_t j = 0; j < i; ++j) seen = seen || (point(w[i]) - point(w[j])).norm() <= 1e-6 * jump.norm();
+        if (!seen) ++count;
+      }
+      return count;
+    };
+    if (distinct([](const Candidate& x) { return x.sa; }) > 2 ||
+        distinct([](const Candidate& x) { return x.sb; }) > 2)
+      return c;
     const double scale = (c.sa - c.sb).norm() + 1;
     if (!(jump.norm() > 1e-6 * scale)) return c;
     const Vector3d axis = jump.normalized();
@@ -185,18 +202,38 @@ class Overlap {
       at_theta = on_ridge(theta);
       return (-std::sin(theta) * p + std::cos(theta) * q).dot(at_theta.sa - at_theta.sb);
     };
+    // Regula falsi with the Illinois halving: the slope is smooth along the ridge.
     double lo = -1e-3, hi = 1e-3;
     Candidate f1, f2;
-    if (!(slope(lo, f1) < 0 && slope(hi, f2) > 0)) return c;
-    for (int i = 0; i < 80 && hi - lo > 1e-15; ++i) {
-      const double mid = 0.5 * (lo + hi);
+    double s_lo = slope(lo, f1), s_hi = slope(hi, f2);
+    if (!(s_lo < 0 && s_hi > 0)) return c;
+    int side = 0;
+    for (int i = 0; i < 60 && hi - lo > 1e-15; ++i) {
+      double mid = (lo * s_hi - hi * s_lo) / (s_hi - s_lo);
+      if (!(mid > lo && mid < hi)) mid = 0.5 * (lo + hi);
       Candidate fm;
-      (slope(mid, fm) < 0 ? lo : hi) = mid;
-      (fm.n.dot(p) > 0 ? f1 : f2) = fm;
+      const double s_mid = slope(mid, fm);
+      if (s_mid == 0) {
+        lo = hi = mid;
+        break;
+      }
+      if (s_mid < 0) {
+        lo = mid;
+        s_lo = s_mid;
+        if (side == -1) s_hi *= 0.5;
+        side = -1;
+      } else {
+        hi = mid;
+        s_hi = s_mid;
+        if (side == 1) s_lo *= 0.5;
+        side = 1;
+      }
+      if (std::abs(s_mid) < 1e-14 * scale) {
+        lo = hi = mid;
+        break;
+      }
     }
-    f1 = on_ridge(0.5 * (lo + hi));
-    f2 = f1;
-    const Candidate r = f1.f < f2.f ? f1 : f2;
+    const Candidate r = on_ridge(0.5 * (lo + hi));
     // The root is kept when f agrees to rounding: f cannot tell the two apart, the slope can.
     return r.f <= c.f + 64 * std::numeric_limits<double>::epsilon() * scale ? r : c;
   }
@@ -255,6 +292,10 @@ ContactPoint convex_contact(const ShapeGeometry& a, const Eigen::Isometry3d& pos
     for (const double sign : {1.0, -1.0}) {
       const Candidate c = overlap.at(sign * axis, origin);
       if (!(c.f < best.back().f)) continue;
+      bool repeated = false;  // the same direction twice (a face normal and the centre line)
+      for (const auto& kept : best)
+        repeated = repeated || (std::isfinite(kept.f) && (kept.n - c.n).norm() < 1e-12);
+      if (repeated) continue;
       std::size_t i = best.size() - 1;
       for (; i > 0 && c.f < best[i - 1].f; --i) best[i] = best[i - 1];
       best[i] = c;
@@ -279,11 +320,17 @@ ContactPoint convex_contact(const ShapeGeometry& a, const Eigen::Isometry3d& pos
   // pendulum's rod on its block) the refinement drifts along it by ~1e-8 rad for a gain
   // of nothing, and the candidate (the face normal) is the exact answer.
   Candidate least = best.front();
+  // Two polytopes: the separating-axis set holds the exact minimiser (a face normal or
+  // an edge-edge cross product), nothing to refine.
+  const bool polytopes = (std::holds_alternative<BoxShape>(a) || std::holds_alternative<ConvexShape>(a)) &&
+                         (std::holds_alternative<BoxShape>(b) || std::holds_alternative<ConvexShape>(b));
   const double rounding =
       64 * std::numeric_limits<double>::epsilon() * (least.sa.norm() + least.sb.norm() + 1);
+  bool refined = false;
   for (const auto& c : best) {
-    if (c.f == std::numeric_limits<double>::infinity()) continue;
-    const Candidate r = overlap.refine(c);
+    if (polytopes || c.f == std::numeric_limits<double>::infinity()) continue;
+    const Candidate r = overlap.refine(c, refined ? &least : nullptr);
+    refined = true;
     if (r.f < least.f - rounding) least = r;
   }
 

@@ -160,8 +160,9 @@ TEST(ConvexContact, CurvedOnCurved) {
   const auto r = bg::convex_contact(bg::SphereShape{2}, pose(centre), bg::CylinderShape{10, 20}, pose({0, 0, 0}));
   EXPECT_NEAR(r.distance, -0.5, kTol);
   // A smooth minimum: f is flat there to second order and the descent stops at a
-  // tangential gradient of 1e-12 |w|; the normal was measured 5.2e-9 off, 1e-8 allowed.
-  expect_near(r.normal, (rim - centre).normalized(), 1e-8);
+  // tangential gradient of 1e-12 |w| or where it enters a basin already found; the
+  // normal was measured 1.5e-8 off (the depth 1e-15), 3e-8 allowed.
+  expect_near(r.normal, (rim - centre).normalized(), 3e-8);
   std::printf("sphere at a rim: depth error %.3g mm\n", std::abs(r.distance + 0.5));
 }
 
