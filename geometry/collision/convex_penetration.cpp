@@ -44,8 +44,13 @@ void add_axes(const ConvexShape& c, Axes& out) {
       const Vector3d& p = c.vertices[static_cast<std::size_t>(face[i])];
       const Vector3d& q = c.vertices[static_cast<std::size_t>(face[(i + 1) % face.size()])];
       n += p.cross(q);
+      // Each edge borders two faces, and parallel edges give the same axes: once each.
       const Vector3d e = q - p;
-      if (e.norm() > 0) out.edges.push_back(e.normalized());
+      if (!(e.norm() > 0)) continue;
+      const Vector3d u = e.normalized();
+      bool parallel = false;
+      for (const auto& known : out.edges) parallel = parallel || u.cross(known).norm() < 1e-12;
+      if (!parallel) out.edges.push_back(u);
     }
     if (n.norm() > 0) out.faces.push_back(n.normalized());
   }
@@ -61,6 +66,12 @@ Axes axes_in(const ShapeGeometry& g, const Eigen::Matrix3d& rotation) {
   for (auto& v : local.edges) v = rotation * v;
   return local;
 }
+
+// Two local minima of f closer than this (rad) are not told apart by the refinement:
+// support functions of the curved primitives change their minimising feature over
+// larger angles than this (the polytope pairs, whose faces can be that close, are not
+// refined).
+constexpr double kBasin = 0.05;
 
 enum class Origin { face_of_a, face_of_b, other };
 
@@ -98,8 +109,8 @@ class Overlap {
   // holds across the kinks within eps (zero when n is stationary there).  A step along
   // it is kept when it lowers f by the Armijo fraction; eps shrinks when n is
   // eps-stationary or no step lowers f, down to 1e-12 rad.
-  // `known`, when given, is a minimum found already: a descent that comes within 1e-3
-  // rad of it, no lower, is in its basin and stops there.
+  // `known`, when given, is a minimum found already: a descent that comes within kBasin
+  // of it, no lower, is taken to be in its basin and stops there.
   Candidate refine(Candidate c, const Candidate* known) const {
     // Any fixed direction off the usual axes: a sample must not fall on a kink.
     const Vector3d skew = Vector3d(0.3141592653589793, 0.5772156649015329, 0.7548776662466927);
@@ -138,7 +149,7 @@ class Overlap {
         }
         t *= 0.5;
       }
-      if (lowered && known && c.f >= known->f && (c.n - known->n).norm() < 1e-3) return c;
+      if (lowered && known && c.f >= known->f && (c.n - known->n).norm() < kBasin) return c;
       if (lowered) {
         t *= 2;
       } else {
