@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -153,13 +154,10 @@ TEST(CosimContactDynamics, EnergyNeverGrowsAndFrictionOpposesSlip) {
   EXPECT_GE(slipping, 5u) << "rows in contact with the rim sliding";
 }
 
-// The V1 scene itself: first contact at the plane model's instant.  After it, the rim
-// penetrates the block at its edge z = 0, where the geometry's penetrating witness
-// points and normal are inexact (docs/contact.md, Limits): measured there, the normal
-// tilted by up to 2.2e-3 (z) and 1.5e-4 (y) and the witness 2.5e-3 mm off in z, which
-// takes phi 2.4e-5 rad from the plane model's by the end of the second; the face
-// scene above holds 1e-6.
-TEST(CosimContactDynamics, V1SceneFirstContactAtThePlaneModelsInstant) {
+// The V1 scene itself, where the rim enters the block exactly on its edge z = 0: the
+// geometry's penetration there is the exact support-function minimum (docs/contact.md),
+// so the whole second follows the plane model as on the face scene above.
+TEST(CosimContactDynamics, V1SceneBouncesAsThePlaneModel) {
   ct::TempDir d;
   const Runs r = run_both(d, kV1Script);
   ASSERT_EQ(r.contact.rows(), 1001u);
@@ -167,9 +165,12 @@ TEST(CosimContactDynamics, V1SceneFirstContactAtThePlaneModelsInstant) {
   ASSERT_FALSE(r.plane_events.empty());
   EXPECT_NEAR(r.contact_events.front(), r.plane_events.front(), 1e-6);
   const std::size_t pc = ct::column(r.contact, "phi_rad"), pp = ct::column(r.plane, "phi_rad");
-  // Up to first contact (row 149, t = 0.149 s) the geometry is exact apart: measured 2.0e-9 rad.
-  for (std::size_t i = 0; i <= 149; ++i)
-    EXPECT_NEAR(r.contact.columns[pc][i], r.plane.columns[pp][i], 1e-8) << "row " << i;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < r.contact.rows(); ++i)
+    worst = std::max(worst, std::fabs(r.contact.columns[pc][i] - r.plane.columns[pp][i]));
+  std::printf("V1 scene: max |phi - phi_plane| over 1 s %.3e rad\n", worst);
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_EQ(impacts(r.contact), impacts(r.plane)) << "the same rows in contact";
 }
 
 namespace {
