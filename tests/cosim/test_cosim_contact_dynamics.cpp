@@ -175,13 +175,6 @@ TEST(CosimContactDynamics, V1SceneBouncesAsThePlaneModel) {
 
 namespace {
 
-// The simulated time of the latest progress line ("bondsim: t = 2.5 / 5 s ..."), or -1.
-double progress_time(const std::string& err) {
-  const auto at = err.rfind("bondsim: t = ");
-  if (at == std::string::npos) return -1.0;
-  return std::stod(err.substr(at + 13));
-}
-
 pid_t visualizer_pid(const std::string& err) {
   const auto at = err.find("started bondsim-visual (pid ");
   if (at == std::string::npos) return -1;
@@ -195,18 +188,16 @@ double time_in(const std::string& text, const std::string& after) {
 }
 
 // Starts the contact pendulum for 5 s on the V1 scene and kills its visualizer once the
-// run has passed t = 2 s: the rod has been resting on the ground since t = 1.64 s
+// CSV holds the rows up to t = 2 s (a condition: lock-step, the rows after it wait for
+// the visualizer's answers): the rod has been resting on the ground since t = 1.64 s
 // (measured), so the loss lands during contact (checked from the rows afterwards).
 std::unique_ptr<ct::Process> lose_visual_in_contact(const ct::TempDir& d, const std::string& on_loss) {
   auto run = ct::start_bondsim(d, "run",
                                {"run", kContactModel, "--t-end", "5", "--with-visual", kV1Script, "--visual-timeout",
                                 "60", "--on-visual-loss", on_loss, "--out", d / "r.csv"});
-  const auto deadline = ct::Clock::now() + std::chrono::seconds(60);
-  while (progress_time(run->err()) < 2.0 && ct::Clock::now() < deadline && !run->wait(ct::milliseconds(0)))
-    std::this_thread::sleep_for(ct::milliseconds(20));
+  EXPECT_TRUE(ct::wait_for_csv_rows(*run, d / "r.csv", 2001, ct::milliseconds(60000))) << run->err();
   const pid_t visual = visualizer_pid(run->err());
   EXPECT_GT(visual, 0) << run->err();
-  EXPECT_GE(progress_time(run->err()), 2.0) << run->err();
   if (visual > 0) ::kill(visual, SIGKILL);
   return run;
 }
