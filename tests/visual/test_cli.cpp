@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 
 #include "tests/support/irb1600_dh.h"
+#include "tests/visual/run_visual_cli.h"
 #include "tests/visual/script_files.h"
 #include "tests/visual/temp_dir.h"
 
@@ -18,28 +19,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using Outcome = bt::CliOutcome;
 
 Outcome run(const std::vector<std::string>& args, const std::string& env = "BONDSIM_PARTS=") {
-  bt::TempDir io;
-  std::string cmd = env + " " + quoted(BONDSIM_VISUAL_EXE);
-  for (const auto& a : args) cmd += " " + quoted(a);
-  cmd += " >" + quoted((io.path() / "out").string()) + " 2>" + quoted((io.path() / "err").string());
-  const int status = std::system(cmd.c_str());
-  Outcome r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = bt::read_text(io.path() / "out");
-  r.err = bt::read_text(io.path() / "err");
-  return r;
+  return bt::run_visual_cli(args, env);
 }
 
 std::string script(const std::string& name) { return bt::paper_script(name).string(); }
@@ -168,7 +151,7 @@ TEST(Cli, PartsOptionFindsParts) {
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("  Tri: 1 triangle, scale 1, " + (d.path() / "lib/Tri.obj").string() + "\n"), std::string::npos) << r.out;
   // The same through BONDSIM_PARTS.
-  const Outcome e = run({"check", s.string()}, "BONDSIM_PARTS=" + quoted((d.path() / "lib").string()));
+  const Outcome e = run({"check", s.string()}, "BONDSIM_PARTS=" + bt::shell_quoted((d.path() / "lib").string()));
   EXPECT_EQ(e.code, 0) << e.err;
 }
 

@@ -12,6 +12,7 @@
 
 #include "geometry/meshfile/write_stl.h"
 #include "tests/geometry/test_meshes.h"
+#include "tests/visual/run_visual_cli.h"
 #include "tests/visual/script_files.h"
 #include "tests/visual/temp_dir.h"
 
@@ -20,28 +21,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using Outcome = bt::CliOutcome;
 
 Outcome run(const std::vector<std::string>& args) {
-  bt::TempDir io;
-  std::string cmd = "BONDSIM_PARTS= " + quoted(BONDSIM_VISUAL_EXE);
-  for (const auto& a : args) cmd += " " + quoted(a);
-  cmd += " >" + quoted((io.path() / "out").string()) + " 2>" + quoted((io.path() / "err").string());
-  const int status = std::system(cmd.c_str());
-  Outcome r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = bt::read_text(io.path() / "out");
-  r.err = bt::read_text(io.path() / "err");
-  return r;
+  return bt::run_visual_cli(args);
 }
 
 struct Line {
