@@ -17,6 +17,10 @@ option(BONDSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(BONDSIM_WERROR "Treat compiler warnings as errors" ON)
 option(BONDSIM_BUILD_TESTS "Build the test suite" ON)
 option(BONDSIM_BUILD_BENCH "Build the benchmarks" ON)
+# The Python with the tests' independent references (Pinocchio, scipy, FMPy), made by
+# .ci/install-python.
+set(BONDSIM_PYTHON "${CMAKE_SOURCE_DIR}/build/python/bin/python" CACHE FILEPATH
+  "Python interpreter with the packages of .ci/python-requirements.txt")
 
 # Every target of the project gets the same warning set through this function,
 # so a new library or program is warning-clean by construction.
