@@ -21,6 +21,7 @@ add_library(bondsim_geometry_collision
   collision/pair_query.cpp
   collision/support.cpp
   collision/convex_penetration.cpp
+  collision/point_depth.cpp
 )
 target_include_directories(bondsim_geometry_collision PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bondsim_geometry_collision PUBLIC bondsim_geometry fcl Eigen3::Eigen)

@@ -82,8 +82,10 @@ void run_case(const Case& c, int rounds, int reps) {
     const fcl::Transform3d ta(p * c.a.local), tb(c.b.local);
     return fcl::distance(c.a.geometry.get(), ta, c.b.geometry.get(), tb, req, res);
   };
+  // The bodies as SceneContacts holds them: built once, not copied per query.
+  const std::vector<bg::FclShape> body_a{c.a}, body_b{c.b};
   auto query = [&](const Isometry3d& p) {
-    return bg::query_contacts({c.a}, p, {c.b}, Isometry3d::Identity(), 0).front().distance;
+    return bg::query_contacts(body_a, p, body_b, Isometry3d::Identity(), 0).front().distance;
   };
   // The support-function contact alone (convex_penetration.h), for the primitive pairs
   // that take it: the part of the query that replaces FCL's EPA.
@@ -99,7 +101,7 @@ void run_case(const Case& c, int rounds, int reps) {
   }
   int penetrating = 0;
   for (const auto& p : c.poses_a)
-    if (bg::query_contacts({c.a}, p, {c.b}, Isometry3d::Identity(), 0).front().distance <= 0) ++penetrating;
+    if (bg::query_contacts(body_a, p, body_b, Isometry3d::Identity(), 0).front().distance <= 0) ++penetrating;
   const double q = median(query_us), b = median(base_us);
   char extra[64] = "";
   if (primitives) std::snprintf(extra, sizeof extra, "  support functions alone %6.2f us", median(support_us));
@@ -127,6 +129,8 @@ int main(int argc, char** argv) {
   std::string shared = "";
   app.add_option("--rounds", rounds, "rounds (the median is taken over them)")->check(CLI::PositiveNumber);
   app.add_option("--reps", reps, "sweeps of the 1000 poses per round")->check(CLI::PositiveNumber);
+  std::string only;
+  app.add_option("--only", only, "run only the cases whose name contains this text (for profiling one pair)");
   app.add_option("--meshes", shared, "the IRB 1600 mesh folder (default ../shared/meshes/abb_irb1600_6_12 beside the source tree)");
   CLI11_PARSE(app, argc, argv);
   if (shared.empty()) shared = std::string(BONDSIM_SOURCE_DIR) + "/../shared/meshes/abb_irb1600_6_12";
@@ -151,7 +155,9 @@ int main(int argc, char** argv) {
                    sweep(30, -2, Vector3d::Zero())});
 
   std::printf("primitive pairs (target <= 5 us per pair)\n");
-  for (const auto& c : cases) run_case(c, rounds, reps);
+  auto selected = [&](const std::string& name) { return name.find(only) != std::string::npos; };
+  for (const auto& c : cases)
+    if (selected(c.name)) run_case(c, rounds, reps);
 
   std::printf("IRB 1600 CAD meshes against the ground box (target <= 50 us per pair)\n");
   if (!fs::is_directory(shared)) {
@@ -159,6 +165,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   for (const char* link : {"base_link", "link_1", "link_2", "link_3", "link_4", "link_5", "link_6"}) {
+    if (!selected(link)) continue;
     const fs::path file = fs::path(shared) / (std::string(link) + ".stl");
     auto soup = std::make_shared<bg::TriangleSoup>(bg::read_mesh(file));
     Vector3d lo = Vector3d::Constant(1e300), hi = Vector3d::Constant(-1e300);

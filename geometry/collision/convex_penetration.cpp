@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "geometry/collision/point_depth.h"
 #include "geometry/collision/support.h"
 
 namespace bondsim::geometry {
@@ -73,6 +74,10 @@ Axes axes_in(const ShapeGeometry& g, const Eigen::Matrix3d& rotation) {
 // refined).
 constexpr double kBasin = 0.05;
 
+// How far along a ridge of f (rad) its minimum is looked for at once (the bracket
+// widens tenfold from 1e-3 rad up to this).
+constexpr double kRidgeReach = 1.6;
+
 enum class Origin { face_of_a, face_of_b, other };
 
 struct Candidate {
@@ -116,6 +121,7 @@ class Overlap {
     const Vector3d skew = Vector3d(0.3141592653589793, 0.5772156649015329, 0.7548776662466927);
     double t = 0;
     double eps = 1e-3;
+    int steps_off_smooth = 0;
     for (int iteration = 0; iteration < 300 && eps >= 1e-12; ++iteration) {
       Vector3d t1 = c.n.cross(skew);
       if (t1.norm() < 1e-6) t1 = c.n.cross(Vector3d::UnitX());
@@ -130,10 +136,54 @@ class Overlap {
         const Vector3d w = s.sa - s.sb;
         tangent[static_cast<std::size_t>(k + 1)] = {w.dot(t1), w.dot(t2)};
       }
+      const double wn = w0.norm();
+      // Where f is smooth within eps of n (the sampled gradients change linearly: no
+      // support jumps there), a Newton step.  On the chart u -> (n + u1 t1 + u2 t2)
+      // normalised, f is h(n + u) / sqrt(1 + |u|^2) (h the support function, degree one),
+      // whose gradient at 0 is w0's tangent part and whose Hessian is the tangent block
+      // of dw/dn (the central differences of the samples, which sit at u = +-eps) minus
+      // f I.  Kept when it lowers f by the Armijo fraction of the predicted decrease;
+      // else the gradient-sampling step below.  A curved-on-curved minimum takes a few
+      // Newton steps instead of hundreds of descent steps.
+      {
+        const Eigen::Vector2d& g0 = tangent[0];
+        const Eigen::Vector2d d1 = tangent[1] - tangent[2], d2 = tangent[3] - tangent[4];
+        const Eigen::Vector2d c1 = tangent[1] + tangent[2] - 2 * g0, c2 = tangent[3] + tangent[4] - 2 * g0;
+        const bool smooth = c1.norm() <= 0.05 * d1.norm() && c2.norm() <= 0.05 * d2.norm();
+        Eigen::Matrix2d h;
+        h.row(0) = d1.transpose() / (2 * eps);
+        h.row(1) = d2.transpose() / (2 * eps);
+        h = 0.5 * (h + h.transpose()).eval() - c.f * Eigen::Matrix2d::Identity();
+        if (smooth && h(0, 0) > 0 && h.determinant() > 0 && g0.norm() > 0) {
+          Eigen::Vector2d u = -h.inverse() * g0;
+          if (u.norm() > 0.1) u *= 0.1 / u.norm();  // within the model's reach
+          if (u.norm() < 1e-3 * eps) {
+            // The smooth model puts the minimum well inside the sampling radius.
+            eps *= 1e-3;
+            continue;
+          }
+          const Candidate trial = at((c.n + u.x() * t1 + u.y() * t2).normalized(), Origin::other);
+          if (trial.f <= c.f + 1e-4 * g0.dot(u)) {
+            c = trial;
+            if (known && c.f >= known->f && (c.n - known->n).norm() < kBasin) return c;
+            continue;
+          }
+        }
+      }
+      // Off the smooth parts the descent zig-zags across a ridge of f (a curved shape's
+      // side, where its support jumps between its two rims), slowly: the minimum along
+      // the ridge, sought at once and every eighth step after, replaces n if lower.
+      if (steps_off_smooth++ % 8 == 0) {
+        const Candidate r = ridge_polish(c, eps, kRidgeReach);
+        if (r.f < c.f) {
+          c = r;
+          if (known && c.f >= known->f && (c.n - known->n).norm() < kBasin) return c;
+          continue;
+        }
+      }
       const Eigen::Vector2d g2 = least_in_hull(tangent);
       const Vector3d g = g2.x() * t1 + g2.y() * t2;
       const double gn = g.norm();
-      const double wn = w0.norm();
       if (!(gn > 1e-12 * wn)) {
         eps *= 1e-3;
         continue;
@@ -157,16 +207,15 @@ class Overlap {
         t = eps / gn;
       }
     }
-    return ridge_polish(c);
+    return ridge_polish(c, 1e-6, 1e-3);
   }
 
- private:
   // The descent zig-zags across a ridge of f (where one support jumps between two
   // points w1 and w2, f kinks along the great circle n . (w1 - w2) = 0: a curved shape at
   // a box's edge) and stops ~1e-7 rad short.  So: when the supports around n jump, the
   // minimum along that great circle, by bisection on its slope over +-1e-3 rad, replaces n if
   // it is lower.
-  Candidate ridge_polish(const Candidate& c) const {
+  Candidate ridge_polish(const Candidate& c, double radius, double reach) const {
     const Vector3d skew = Vector3d(0.3141592653589793, 0.5772156649015329, 0.7548776662466927);
     const Vector3d t1 = c.n.cross(skew).normalized();
     const Vector3d t2 = c.n.cross(t1);
@@ -176,7 +225,7 @@ class Overlap {
     std::array<Candidate, 4> w;
     for (int k = 0; k < 4; ++k) {
       const Vector3d dir = (k & 1 ? -1.0 : 1.0) * (k < 2 ? t1 : t2);
-      w[static_cast<std::size_t>(k)] = at((c.n + 1e-6 * dir).normalized(), Origin::other);
+      w[static_cast<std::size_t>(k)] = at((c.n + radius * dir).normalized(), Origin::other);
     }
     for (std::size_t i = 0; i < w.size(); ++i)
       for (std::size_t j = i + 1; j < w.size(); ++j)
@@ -184,11 +233,14 @@ class Overlap {
           if (d.norm() > jump.norm()) jump = d;
     // Three or more support points of one shape around n: n is a face normal of it (a
     // kink in every direction), not on a ridge.
+    // Points closer than this are one support point (a smooth support moves by about
+    // its radius of curvature times the sampling radius).
+    const double same = 1e-6 * jump.norm() + 4 * radius * ((c.sa - c.sb).norm() + 1);
     auto distinct = [&](auto point) {
       int count = 0;
       for (std::size_t i = 0; i < w.size(); ++i) {
         bool seen = false;
-        for (std::size_t j = 0; j < i; ++j) seen = seen || (point(w[i]) - point(w[j])).norm() <= 1e-6 * jump.norm();
+        for (std::size_t j = 0; j < i; ++j) seen = seen || (point(w[i]) - point(w[j])).norm() <= same;
         if (!seen) ++count;
       }
       return count;
@@ -198,7 +250,14 @@ class Overlap {
       return c;
     const double scale = (c.sa - c.sb).norm() + 1;
     if (!(jump.norm() > 1e-6 * scale)) return c;
-    const Vector3d axis = jump.normalized();
+    return along_circle(c, jump.normalized(), reach);
+  }
+
+  // The minimum of f along the great circle across `axis` (unit), from `c` moved onto it,
+  // within `reach` (rad) of there: where one support jumps across that circle (a ridge)
+  // or not.  `c` itself when there is no bracketed minimum or it is not lower.
+  Candidate along_circle(const Candidate& c, const Vector3d& axis, double reach) const {
+    const double scale = (c.sa - c.sb).norm() + 1;
     Vector3d p = c.n - c.n.dot(axis) * axis;  // n moved onto the ridge
     if (!(p.norm() > 0.5)) return c;
     p.normalize();
@@ -214,9 +273,24 @@ class Overlap {
       return (-std::sin(theta) * p + std::cos(theta) * q).dot(at_theta.sa - at_theta.sb);
     };
     // Regula falsi with the Illinois halving: the slope is smooth along the ridge.
+    // The bracket: +-1e-3 rad, widened tenfold up to `reach` until the slope changes sign.
     double lo = -1e-3, hi = 1e-3;
     Candidate f1, f2;
     double s_lo = slope(lo, f1), s_hi = slope(hi, f2);
+    for (double width = 1e-3; !(s_lo < 0 && s_hi > 0) && 10 * width <= reach;) {
+      width *= 10;
+      if (s_lo >= 0) {  // still rising at lo: the minimum is further back
+        hi = lo;
+        s_hi = s_lo;
+        lo = -width;
+        s_lo = slope(lo, f1);
+      } else {  // still falling at hi
+        lo = hi;
+        s_lo = s_hi;
+        hi = width;
+        s_hi = slope(hi, f2);
+      }
+    }
     if (!(s_lo < 0 && s_hi > 0)) return c;
     int side = 0;
     for (int i = 0; i < 60 && hi - lo > 1e-15; ++i) {
@@ -277,6 +351,7 @@ class Overlap {
     return best;
   }
 
+ private:
   const ShapeGeometry& a_;
   const ShapeGeometry& b_;
   const Eigen::Isometry3d& ta_;
@@ -335,14 +410,56 @@ ContactPoint convex_contact(const ShapeGeometry& a, const Eigen::Isometry3d& pos
   // an edge-edge cross product), nothing to refine.
   const bool polytopes = (std::holds_alternative<BoxShape>(a) || std::holds_alternative<ConvexShape>(a)) &&
                          (std::holds_alternative<BoxShape>(b) || std::holds_alternative<ConvexShape>(b));
-  const double rounding =
-      64 * std::numeric_limits<double>::epsilon() * (least.sa.norm() + least.sb.norm() + 1);
+  auto rounding_of = [](const Candidate& c) {
+    return 64 * std::numeric_limits<double>::epsilon() * (c.sa.norm() + c.sb.norm() + 1);
+  };
+  // A candidate certified exact, so that nothing is refined (a refined direction could
+  // not be lower by more than rounding):
+  //  - apart (f < 0): -f <= distance <= the distance of A's support point sa from B
+  //    (or of sb from A; point_depth.h), equal when sa is A's nearest point to B;
+  //  - penetrating (f > 0): every point of A must leave B, so the depth of A's support
+  //    point in B (or of B's in A) bounds the depth from below (point_depth.h); it
+  //    equals f when that point's nearest way out of the other shape is along n (a
+  //    vertex, a rim or a cap in a face: the usual resting and landing contacts; a rim
+  //    on a cylinder's side).
+  auto certify = [&](const Candidate& c) {
+    if (!std::isfinite(c.f)) return false;
+    if (c.f <= 0) {
+      const double above = std::min(point_distance(b, pose_b.inverse() * c.sa),
+                                    point_distance(a, pose_a.inverse() * c.sb));
+      return above <= -c.f + rounding_of(c);
+    }
+    const double depth_in_b = point_depth(b, pose_b.inverse() * c.sa);
+    const double depth_in_a = point_depth(a, pose_a.inverse() * c.sb);
+    return std::max(depth_in_b, depth_in_a) >= c.f - rounding_of(c);
+  };
+  bool certified = polytopes || certify(least);
+  // A cylinder's side is a ridge of f, known in advance: its support jumps between the
+  // two rims where n crosses the great circle across its axis, and a minimum against the
+  // side lies on that circle, where a descent on the sphere zig-zags.  The minimum along
+  // the circle, from the best candidate, is one more candidate (the first refined).
+  for (int side = 0; side < 2 && !certified; ++side) {
+    const ShapeGeometry& g = side == 0 ? a : b;
+    if (!std::holds_alternative<CylinderShape>(g)) continue;
+    const Vector3d axis = (side == 0 ? pose_a : pose_b).linear().col(2);
+    const Candidate r = overlap.along_circle(least, axis, kRidgeReach);
+    if (!(r.f < least.f - rounding_of(least))) continue;
+    least = r;
+    for (std::size_t i = best.size() - 1; i > 0; --i) best[i] = best[i - 1];
+    best[0] = r;
+    certified = certify(least);
+  }
+  // Apart, the minimum of f is unique (f < 0 only where n separates, and -f is concave
+  // there: the distance is the maximum of -f over the unit ball), so a descent from the
+  // best candidate finds it and the others need not be refined.
+  const std::size_t refine_count = least.f < 0 ? 1 : kRefined;
   bool refined = false;
-  for (const auto& c : best) {
-    if (polytopes || c.f == std::numeric_limits<double>::infinity()) continue;
+  for (std::size_t i = 0; i < refine_count; ++i) {
+    const Candidate& c = best[i];
+    if (certified || c.f == std::numeric_limits<double>::infinity()) continue;
     const Candidate r = overlap.refine(c, refined ? &least : nullptr);
     refined = true;
-    if (r.f < least.f - rounding) least = r;
+    if (r.f < least.f - rounding_of(least)) least = r;
   }
 
   ContactPoint p;

@@ -21,7 +21,9 @@ Eigen::Vector3d support(const SphereShape& s, const Eigen::Vector3d& d) {
 // The rim point of a circle of radius r in the xy plane farthest along d (its centre when
 // d is along z).
 Eigen::Vector2d rim(double r, const Eigen::Vector3d& d) {
-  const double n = std::hypot(d.x(), d.y());
+  // Not std::hypot: no overflow is possible at scene sizes, and hypot was an eighth of
+  // the support-function contact's time.
+  const double n = std::sqrt(d.x() * d.x() + d.y() * d.y());
   return n > 0 ? Eigen::Vector2d(r / n * d.x(), r / n * d.y()) : Eigen::Vector2d::Zero();
 }
 Eigen::Vector3d support(const CylinderShape& c, const Eigen::Vector3d& d) {

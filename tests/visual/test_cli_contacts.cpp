@@ -78,9 +78,14 @@ TEST(CliContacts, DefaultPoseAndNoContactStatements) {
   const auto ls = lines(r.out);
   ASSERT_EQ(ls.size(), 1u);
   EXPECT_NEAR(ls[0].d, 173.648 - 12.0, 1e-6);  // the hub's radius is 12 mm
-  r = run({"contacts", bt::paper_script("impact_pendulum_v1.scn").string()});
-  EXPECT_EQ(r.code, 0);
+  // A script with no Contact statement: an error saying so, nothing on stdout.
+  const std::string plain = bt::paper_script("impact_pendulum_v1.scn").string();
+  r = run({"contacts", plain, "--pose", "-9"});
+  EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err, "bondsim-visual: error: " + plain +
+                       ": no Contact statement, expected at least one pair (Contact NAME SIDE_A "
+                       "SIDE_B;) to query\n");
 }
 
 TEST(CliContacts, Errors) {

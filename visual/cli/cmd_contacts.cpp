@@ -4,10 +4,13 @@
 // d the signed distance (mm, < 0 when penetrating), a and b the witness points on the
 // pair's bodies A and B and n the unit normal from A towards B, in the script's root
 // frame (number_format.h says why %.9f).  A pair that does not touch prints one line,
-// d > 0 and its nearest points.
+// d > 0 and its nearest points.  A script with no Contact statement has nothing to
+// answer: an error on stderr and exit status 1, standard output left empty (so a tool
+// reading the lines never mistakes it for a pair that is apart).
 
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 
 #include "visual/cli/commands.h"
 #include "visual/cli/number_format.h"
@@ -37,6 +40,10 @@ void add_contacts_command(CLI::App& app) {
   add_pose_option(*sub, opts->pose);
   sub->callback([opts] {
     const Scene scene = load_scene_or_throw(opts->scene);
+    if (scene.contacts.empty())
+      throw std::runtime_error(opts->scene.script +
+                               ": no Contact statement, expected at least one pair "
+                               "(Contact NAME SIDE_A SIDE_B;) to query");
     const Pose pose = pose_or_throw(scene, opts->pose);
     const SceneContacts contacts(scene);
     for (std::size_t i = 0; i < scene.contacts.size(); ++i)
