@@ -9,6 +9,7 @@
 
 #include "geometry/collision/convex_penetration.h"
 #include "geometry/collision/manifold.h"
+#include "geometry/collision/mesh_box_contact.h"
 
 namespace bondsim::geometry {
 
@@ -94,6 +95,22 @@ ShapePairResult query_shapes(const FclShape& a, const Eigen::Isometry3d& pose_a,
   const fcl::Transform3d fb(inv * tb);
 
   ShapePairResult r;
+  // A mesh against a box: the intersecting triangles first, exact (mesh_box_contact.h),
+  // and FCL's distance only when none is found (it gives no depth for a mesh).
+  if (a.is_mesh != b.is_mesh) {
+    const FclShape& mesh = a.is_mesh ? a : b;
+    const FclShape& other = a.is_mesh ? b : a;
+    const auto* box = std::get_if<BoxShape>(&other.exact);
+    const auto* bvh = dynamic_cast<const fcl::BVHModel<fcl::OBBRSSd>*>(mesh.geometry.get());
+    if (box && bvh) {
+      r.contacts = mesh_box_contacts(*bvh, a.is_mesh ? ta : tb, box->size, a.is_mesh ? tb : ta, a.is_mesh);
+      if (!r.contacts.empty()) {
+        r.distance = r.contacts.front().distance;
+        for (const auto& c : r.contacts) r.distance = std::min(r.distance, c.distance);
+        return r;
+      }
+    }
+  }
   fcl::DistanceRequestd dreq;
   dreq.enable_nearest_points = true;
   dreq.gjk_solver_type = fcl::GST_INDEP;

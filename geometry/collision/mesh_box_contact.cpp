@@ -1,0 +1,120 @@
+#include "geometry/collision/mesh_box_contact.h"
+
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace bondsim::geometry {
+
+namespace {
+
+using Eigen::Vector3d;
+
+// The least overlap of a triangle (vertices in the box's frame) and the centred box of
+// half extents `half`, over the separating axes; false when some axis separates them.
+bool triangle_in_box(const std::array<Vector3d, 3>& v, const Vector3d& half, bool triangle_is_a,
+                     ContactPoint& out) {
+  const std::array<Vector3d, 3> edge{v[1] - v[0], v[2] - v[1], v[0] - v[2]};
+  std::array<Vector3d, 13> axes;
+  std::array<bool, 13> face_of_a;  // the axis is a face normal of side A
+  std::size_t count = 0;
+  for (int i = 0; i < 3; ++i) {
+    axes[count] = Vector3d::Unit(i);
+    face_of_a[count++] = !triangle_is_a;
+  }
+  const Vector3d normal = edge[0].cross(edge[1]);
+  const double scale = edge[0].norm() * edge[1].norm();
+  if (normal.norm() > 1e-12 * scale) {
+    axes[count] = normal.normalized();
+    face_of_a[count++] = triangle_is_a;
+  }
+  for (int i = 0; i < 3; ++i)
+    for (const auto& e : edge) {
+      const Vector3d n = Vector3d::Unit(i).cross(e);
+      const double len = n.norm();
+      // Parallel edges give no axis (a face normal covers them).
+      if (len > 1e-9 * e.norm()) {
+        axes[count] = n / len;
+        face_of_a[count++] = false;
+      }
+    }
+  double least = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < count; ++k) {
+    const Vector3d& n = axes[k];
+    const double p0 = n.dot(v[0]), p1 = n.dot(v[1]), p2 = n.dot(v[2]);
+    const double box = half.x() * std::abs(n.x()) + half.y() * std::abs(n.y()) + half.z() * std::abs(n.z());
+    const double hi = std::max({p0, p1, p2}), lo = std::min({p0, p1, p2});
+    // Along +n (from A towards B) A's reach beyond B's near side: with the triangle as
+    // A, h_T(n) + h_box(-n) = hi + box; along -n, box - lo.  With the box as A the same
+    // two values, the other way round.
+    for (const double sign : {1.0, -1.0}) {
+      const double f = (sign > 0) == triangle_is_a ? hi + box : box - lo;
+      if (!(f > 0)) return false;  // separated (or touching) along this axis
+      if (!(f < least)) continue;
+      least = f;
+      const Vector3d m = sign * n;  // from A towards B
+      // The triangle's support along d: its first farthest vertex (the same for the same d).
+      auto triangle_support = [&](const Vector3d& d) {
+        const double q0 = d.dot(v[0]), q1 = d.dot(v[1]), q2 = d.dot(v[2]);
+        return q0 >= q1 && q0 >= q2 ? v[0] : (q1 >= q2 ? v[1] : v[2]);
+      };
+      auto box_support = [&](const Vector3d& d) {
+        return Vector3d(d.x() < 0 ? -half.x() : half.x(), d.y() < 0 ? -half.y() : half.y(),
+                        d.z() < 0 ? -half.z() : half.z());
+      };
+      const Vector3d sa = triangle_is_a ? triangle_support(m) : box_support(m);
+      const Vector3d sb = triangle_is_a ? box_support(-m) : triangle_support(-m);
+      out.distance = -f;
+      out.normal = m;
+      if (face_of_a[k]) {
+        out.on_b = sb;
+        out.on_a = sb + f * m;
+      } else {
+        out.on_a = sa;
+        out.on_b = sa - f * m;
+      }
+    }
+  }
+  return count > 0;
+}
+
+}  // namespace
+
+std::vector<ContactPoint> mesh_box_contacts(const fcl::BVHModel<fcl::OBBRSSd>& mesh,
+                                            const Eigen::Isometry3d& mesh_pose,
+                                            const Eigen::Vector3d& box_size,
+                                            const Eigen::Isometry3d& box_pose, bool mesh_is_a) {
+  std::vector<ContactPoint> out;
+  if (mesh.getNumBVs() == 0) return out;
+  const Eigen::Isometry3d box_in_mesh = mesh_pose.inverse() * box_pose;
+  const Eigen::Isometry3d mesh_in_box = box_in_mesh.inverse();
+  const Vector3d half = 0.5 * box_size;
+  fcl::OBBd box;
+  box.axis = box_in_mesh.linear();
+  box.To = box_in_mesh.translation();
+  box.extent = half;
+  std::vector<int> stack{0};
+  while (!stack.empty()) {
+    const int id = stack.back();
+    stack.pop_back();
+    const auto& node = mesh.getBV(id);
+    if (!node.bv.obb.overlap(box)) continue;
+    if (!node.isLeaf()) {
+      stack.push_back(node.leftChild());
+      stack.push_back(node.rightChild());
+      continue;
+    }
+    const fcl::Triangle& t = mesh.tri_indices[node.primitiveId()];
+    const std::array<Vector3d, 3> v{mesh_in_box * mesh.vertices[t[0]], mesh_in_box * mesh.vertices[t[1]],
+                                    mesh_in_box * mesh.vertices[t[2]]};
+    ContactPoint p;
+    if (!triangle_in_box(v, half, mesh_is_a, p)) continue;
+    p.on_a = box_pose * p.on_a;
+    p.on_b = box_pose * p.on_b;
+    p.normal = box_pose.linear() * p.normal;
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace bondsim::geometry
