@@ -8,12 +8,12 @@
 //
 // Each case sweeps 1000 poses (a box or body moving through separated, touching and
 // penetrating placements) `--reps` times per round; the medians are over `--rounds`
-// rounds of the per-query mean.
+// rounds of the per-query mean, in the thread's CPU time.
 
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -63,15 +63,22 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// Mean microseconds per call of `f(pose)` over the poses, `reps` sweeps.
+// The CPU time of this thread, in microseconds: on a machine shared with other jobs the
+// wall time counts the time the thread waits for a core, this does not.
+double thread_cpu_us() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) * 1e-3;
+}
+
+// Mean CPU microseconds per call of `f(pose)` over the poses, `reps` sweeps.
 double time_per_call(const std::vector<Isometry3d>& poses, int reps,
                      const std::function<double(const Isometry3d&)>& f, double& sink) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = thread_cpu_us();
   for (int r = 0; r < reps; ++r)
     for (const auto& p : poses) sink += f(p);
-  const auto t1 = std::chrono::steady_clock::now();
-  return std::chrono::duration<double, std::micro>(t1 - t0).count() /
-         static_cast<double>(reps * static_cast<int>(poses.size()));
+  const double t1 = thread_cpu_us();
+  return (t1 - t0) / static_cast<double>(reps * static_cast<int>(poses.size()));
 }
 
 void run_case(const Case& c, int rounds, int reps) {
@@ -105,7 +112,7 @@ void run_case(const Case& c, int rounds, int reps) {
   const double q = median(query_us), b = median(base_us);
   char extra[64] = "";
   if (primitives) std::snprintf(extra, sizeof extra, "  support functions alone %6.2f us", median(support_us));
-  std::printf("%-34s %6zu poses (%4d penetrating)  query %8.2f us  bare FCL distance %8.2f us  ratio %5.2f%s%s\n",
+  std::printf("%-58s %6zu poses (%4d penetrating)  query %8.2f us  bare FCL distance %8.2f us  ratio %5.2f%s%s\n",
               c.name.c_str(), c.poses_a.size(), penetrating, q, b, q / b, extra, sink == 0.123 ? " " : "");
 }
 
@@ -176,11 +183,27 @@ int main(int argc, char** argv) {
     }
     const std::size_t triangles = soup->triangles.size();
     const auto mesh = shape(bg::MeshShape{soup});
-    // The link's lowest point from 30 mm above the ground to 2 mm into it.
+    // Two sweeps of the link turning as it descends: lowered by its bounding box's
+    // lowest point (from 30 mm above the ground to 2 mm into it unturned; turned, the
+    // far parts swing hundreds of mm into the box, and every triangle in it is a
+    // contact), and lowered by its true lowest point at each pose, 30 mm above the
+    // ground to 2 mm into it (the contacts a resting or landing link has).
     const Vector3d centre(-0.5 * (lo.x() + hi.x()), -0.5 * (lo.y() + hi.y()), -lo.z());
-    run_case({std::string(link) + " (" + std::to_string(triangles) + " triangles) - box", mesh, ground,
-              sweep(30, -2, centre)},
-             rounds, std::max(1, reps / 4));
+    const std::vector<Isometry3d> deep = sweep(30, -2, centre);
+    std::vector<Isometry3d> surface = deep;
+    double deepest = 0;
+    for (std::size_t i = 0; i < deep.size(); ++i) {
+      double lowest = 1e300;
+      for (const auto& p : soup->positions) lowest = std::min(lowest, (deep[i] * p).z());
+      deepest = std::max(deepest, -lowest);
+      const double target = 30 + (-2 - 30) * static_cast<double>(i) / static_cast<double>(deep.size() - 1);
+      surface[i].translation().z() += target - lowest;
+    }
+    const std::string name = std::string(link) + " (" + std::to_string(triangles) + " triangles) - box";
+    char depth[48];
+    std::snprintf(depth, sizeof depth, ", down to %.0f mm in", deepest);
+    run_case({name + depth, mesh, ground, deep}, rounds, std::max(1, reps / 4));
+    run_case({name + ", lowest point 30..-2 mm", mesh, ground, surface}, rounds, std::max(1, reps / 4));
   }
   return 0;
 }

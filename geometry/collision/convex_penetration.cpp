@@ -367,6 +367,14 @@ constexpr std::size_t kRefined = 3;
 ContactPoint convex_contact(const ShapeGeometry& a, const Eigen::Isometry3d& pose_a,
                             const ShapeGeometry& b, const Eigen::Isometry3d& pose_b,
                             const Vector3d& hint) {
+  bool exact = false;
+  return convex_contact(a, pose_a, b, pose_b, hint, exact);
+}
+
+ContactPoint convex_contact(const ShapeGeometry& a, const Eigen::Isometry3d& pose_a,
+                            const ShapeGeometry& b, const Eigen::Isometry3d& pose_b,
+                            const Vector3d& hint, bool& certified_exact) {
+  certified_exact = false;
   if (!has_support(a) || !has_support(b))
     throw std::invalid_argument("convex_contact: a triangle mesh, expected a convex primitive");
   const Overlap overlap(a, pose_a, b, pose_b);
@@ -421,7 +429,8 @@ ContactPoint convex_contact(const ShapeGeometry& a, const Eigen::Isometry3d& pos
   //    point in B (or of B's in A) bounds the depth from below (point_depth.h); it
   //    equals f when that point's nearest way out of the other shape is along n (a
   //    vertex, a rim or a cap in a face: the usual resting and landing contacts; a rim
-  //    on a cylinder's side).
+  //    on a cylinder's side); against a box, the segment from it to the shape's far
+  //    side bounds tighter.
   auto certify = [&](const Candidate& c) {
     if (!std::isfinite(c.f)) return false;
     if (c.f <= 0) {
@@ -429,11 +438,25 @@ ContactPoint convex_contact(const ShapeGeometry& a, const Eigen::Isometry3d& pos
                                     point_distance(a, pose_a.inverse() * c.sb));
       return above <= -c.f + rounding_of(c);
     }
-    const double depth_in_b = point_depth(b, pose_b.inverse() * c.sa);
-    const double depth_in_a = point_depth(a, pose_a.inverse() * c.sb);
-    return std::max(depth_in_b, depth_in_a) >= c.f - rounding_of(c);
+    const Eigen::Isometry3d to_a = pose_a.inverse(), to_b = pose_b.inverse();
+    double below = std::max(point_depth(b, to_b * c.sa), point_depth(a, to_a * c.sb));
+    if (below >= c.f - rounding_of(c)) return true;
+    // Against a box, the segment from that point to the shape's far side along -n
+    // (both points of the shape) bounds tighter (point_depth.h).
+    const auto* box_a = std::get_if<BoxShape>(&a);
+    const auto* box_b = std::get_if<BoxShape>(&b);
+    if (!box_a && !box_b) return false;
+    const Candidate back = overlap.at(-c.n, Origin::other);  // A's far side, B's far side
+    if (box_b) below = std::max(below, segment_depth(*box_b, to_b * c.sa, to_b * back.sa));
+    if (box_a) below = std::max(below, segment_depth(*box_a, to_a * c.sb, to_a * back.sb));
+    return below >= c.f - rounding_of(c);
   };
-  bool certified = polytopes || certify(least);
+  // Two polytopes penetrating: the least candidate is the depth.  Apart, it is only the
+  // widest gap along the axes (a vertex nearest to a vertex is along none of them), and
+  // not refined: the caller's GJK distance decides then, unless the bound certifies it.
+  bool certified = certify(least);
+  certified_exact = certified || (polytopes && least.f > 0);
+  certified = certified || polytopes;
   // A cylinder's side is a ridge of f, known in advance: its support jumps between the
   // two rims where n crosses the great circle across its axis, and a minimum against the
   // side lies on that circle, where a descent on the sphere zig-zags.  The minimum along
@@ -447,7 +470,7 @@ ContactPoint convex_contact(const ShapeGeometry& a, const Eigen::Isometry3d& pos
     least = r;
     for (std::size_t i = best.size() - 1; i > 0; --i) best[i] = best[i - 1];
     best[0] = r;
-    certified = certify(least);
+    certified = certified_exact = certify(least);
   }
   // Apart, the minimum of f is unique (f < 0 only where n separates, and -f is concave
   // there: the distance is the maximum of -f over the unit ball), so a descent from the

@@ -35,4 +35,12 @@ ContactPoint convex_contact(const ShapeGeometry& a, const Eigen::Isometry3d& pos
                             const ShapeGeometry& b, const Eigen::Isometry3d& pose_b,
                             const Eigen::Vector3d& hint = Eigen::Vector3d::Zero());
 
+// The same, and `certified_exact` says whether the answer is proven exact to rounding by
+// bounds alone (point_depth.h: a point of one shape as deep in the other as the depth
+// found, or as near as the distance found; or two polytopes penetrating), whatever
+// another solver would say.  False means the answer came from the local refinement.
+ContactPoint convex_contact(const ShapeGeometry& a, const Eigen::Isometry3d& pose_a,
+                            const ShapeGeometry& b, const Eigen::Isometry3d& pose_b,
+                            const Eigen::Vector3d& hint, bool& certified_exact);
+
 }  // namespace bondsim::geometry

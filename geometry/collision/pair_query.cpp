@@ -111,13 +111,26 @@ ShapePairResult query_shapes(const FclShape& a, const Eigen::Isometry3d& pose_a,
       }
     }
   }
+  const bool by_support = !a.is_mesh && !b.is_mesh && !closed_form_collide(a, b);
+  if (by_support) {
+    // The support functions first: when their bounds prove the answer exact
+    // (convex_penetration.h), nothing FCL's GJK could add; else GJK below, its normal
+    // one more candidate.
+    bool exact = false;
+    const ContactPoint p = convex_contact(a.exact, ta, b.exact, tb, Eigen::Vector3d::Zero(), exact);
+    if (exact) {
+      r.distance = p.distance;
+      if (p.distance > 0) r.nearest = p;
+      else r.contacts.push_back(p);
+      return r;
+    }
+  }
   fcl::DistanceRequestd dreq;
   dreq.enable_nearest_points = true;
   dreq.gjk_solver_type = fcl::GST_INDEP;
   dreq.distance_tolerance = kDistanceTolerance;
   fcl::DistanceResultd dres;
   fcl::distance(a.geometry.get(), fa, b.geometry.get(), fb, dreq, dres);
-  const bool by_support = !a.is_mesh && !b.is_mesh && !closed_form_collide(a, b);
   if (dres.min_distance > 0) {
     r.distance = dres.min_distance;
     r.nearest.distance = dres.min_distance;

@@ -1,6 +1,7 @@
 #include "geometry/collision/point_depth.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -81,6 +82,26 @@ double distance(const ConvexShape& c, const Eigen::Vector3d& x) {
 double distance(const MeshShape&, const Eigen::Vector3d&) { return std::numeric_limits<double>::infinity(); }
 
 }  // namespace
+
+double segment_depth(const BoxShape& box, const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+  const Eigen::Vector3d half = 0.5 * box.size;
+  const Eigen::Vector3d e = q - p;
+  std::array<Eigen::Vector3d, 6> axes;
+  std::size_t count = 0;
+  for (int i = 0; i < 3; ++i) axes[count++] = Eigen::Vector3d::Unit(i);
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d n = Eigen::Vector3d::Unit(i).cross(e);
+    if (n.norm() > 1e-12 * e.norm()) axes[count++] = n.normalized();
+  }
+  double least = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < count; ++k) {
+    const Eigen::Vector3d& n = axes[k];
+    const double reach = half.x() * std::abs(n.x()) + half.y() * std::abs(n.y()) + half.z() * std::abs(n.z());
+    // Overlap along +n and -n: the segment's support plus the box's.
+    least = std::min({least, std::max(n.dot(p), n.dot(q)) + reach, reach - std::min(n.dot(p), n.dot(q))});
+  }
+  return std::max(0.0, least);
+}
 
 double point_distance(const ShapeGeometry& shape, const Eigen::Vector3d& x) {
   return std::visit([&](const auto& s) { return distance(s, x); }, shape);

@@ -18,6 +18,13 @@ namespace bondsim::geometry {
 // a mesh gives -infinity (no bound).
 double point_depth(const ShapeGeometry& shape, const Eigen::Vector3d& x);
 
+// The penetration depth of the segment p-q in the box (the least translation that takes
+// it out), 0 when they do not overlap: exact, from the separating axes of a segment and
+// a box.  A bound like point_depth's, for a shape of which p and q are points, and
+// tighter: a long shape deep in a thin box is closer to the far face than to the face
+// it entered by, but cannot leave through it.
+double segment_depth(const BoxShape& box, const Eigen::Vector3d& p, const Eigen::Vector3d& q);
+
 // The distance from `x` to `shape` when x is outside it, 0 inside: exact for box,
 // sphere, cylinder and cone; for a convex polyhedron the distance to its nearest vertex
 // (never below the true distance); a mesh gives +infinity (no bound).

@@ -1,5 +1,5 @@
 // The bounds the support-function contact certifies its answers with
-// (geometry/collision/point_depth.h) and the exact mesh-box contact
+// (geometry/collision/point_depth.h; the segment's against hand geometry) and the exact mesh-box contact
 // (mesh_box_contact.h), each against an independent computation: point depths and
 // distances against the nearest of many points sampled on the shape's surface, and the
 // per-triangle contacts of a mesh in a box against convex_contact (the general
@@ -87,6 +87,15 @@ TEST(PointBounds, AgainstTheNearestSampledSurfacePoint) {
   EXPECT_NEAR(bg::point_depth(box, Vector3d(1.5, 0, 0)), 0.5, 1e-15);
   EXPECT_NEAR(bg::point_distance(box, Vector3d(5, 6, 5)), std::sqrt(9.0 + 9.0), 1e-15);
   EXPECT_NEAR(bg::point_depth(bg::SphereShape{2}, Vector3d(0, 1, 0)), 1.0, 1e-15);
+  // A rod's end 80 mm into a 100 mm slab: its end point is 20 mm from the far face, but
+  // the rod, reaching 150 mm above the slab, leaves it only upwards (80 mm); tilted by
+  // t about x, the same end at the same height needs the vertical 80 mm or less along
+  // the slab's faces' normals (no sideways way out in a 1000 mm slab).
+  const bg::BoxShape slab{Vector3d(1000, 1000, 100)};
+  EXPECT_NEAR(bg::point_depth(slab, Vector3d(0, 0, -30)), 20.0, 1e-12);
+  EXPECT_NEAR(bg::segment_depth(slab, Vector3d(0, 0, -30), Vector3d(0, 0, 200)), 80.0, 1e-12);
+  EXPECT_NEAR(bg::segment_depth(slab, Vector3d(3, 4, -30), Vector3d(3, 4 + 230 * std::tan(0.3), 200)), 80.0, 1e-12);
+  EXPECT_EQ(bg::segment_depth(slab, Vector3d(0, 0, 60), Vector3d(0, 0, 200)), 0.0);  // above the slab
 }
 
 TEST(MeshBoxContact, EachTriangleAsConvexContactGivesIt) {
