@@ -185,7 +185,7 @@ int main(int argc, char** argv) {
     const auto mesh = shape(bg::MeshShape{soup});
     // Two sweeps of the link turning as it descends: lowered by its bounding box's
     // lowest point (from 30 mm above the ground to 2 mm into it unturned; turned, the
-    // far parts swing hundreds of mm into the box, and every triangle in it is a
+    // far parts swing up to 83 mm into the box, and every triangle in it is a
     // contact), and lowered by its true lowest point at each pose, 30 mm above the
     // ground to 2 mm into it (the contacts a resting or landing link has).
     const Vector3d centre(-0.5 * (lo.x() + hi.x()), -0.5 * (lo.y() + hi.y()), -lo.z());

@@ -117,4 +117,75 @@ std::vector<ContactPoint> mesh_box_contacts(const fcl::BVHModel<fcl::OBBRSSd>& m
   return out;
 }
 
+bool mesh_box_distance_by_face(const fcl::BVHModel<fcl::OBBRSSd>& mesh, const Eigen::Isometry3d& mesh_pose,
+                               const Eigen::Vector3d& box_size, const Eigen::Isometry3d& box_pose,
+                               bool mesh_is_a, ContactPoint& out) {
+  if (mesh.getNumBVs() == 0 || mesh.num_vertices == 0) return false;
+  const Eigen::Isometry3d mesh_in_box = box_pose.inverse() * mesh_pose;
+  const Vector3d half = 0.5 * box_size;
+  // A node's oriented box in the box's frame: its centre and its reach along each axis.
+  auto reach = [&](const fcl::OBBd& obb, Vector3d& centre) {
+    centre = mesh_in_box * obb.To;
+    const Eigen::Matrix3d axes = mesh_in_box.linear() * obb.axis;
+    return Vector3d(axes.cwiseAbs() * obb.extent);
+  };
+  // The face: the axis and side the root's box lies farthest out of, relative to the half
+  // extents.
+  Vector3d centre;
+  reach(mesh.getBV(0).bv.obb, centre);
+  int axis = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::abs(centre[i]) / half[i] > std::abs(centre[axis]) / half[axis]) axis = i;
+  const double side = centre[axis] < 0 ? -1.0 : 1.0;
+  // Height above the face plane: side * x[axis] - half[axis].
+  double least = std::numeric_limits<double>::infinity();
+  Vector3d lowest = Vector3d::Zero();
+  std::vector<int> stack{0};
+  while (!stack.empty()) {
+    const int id = stack.back();
+    stack.pop_back();
+    const auto& node = mesh.getBV(id);
+    const Vector3d r = reach(node.bv.obb, centre);
+    if (side * centre[axis] - r[axis] - half[axis] >= least) continue;  // nothing lower inside
+    if (!node.isLeaf()) {
+      // The child whose box reaches lower first (pushed last).
+      Vector3d cl, cr;
+      const Vector3d rl = reach(mesh.getBV(node.leftChild()).bv.obb, cl);
+      const Vector3d rr = reach(mesh.getBV(node.rightChild()).bv.obb, cr);
+      const double low_l = side * cl[axis] - rl[axis], low_r = side * cr[axis] - rr[axis];
+      if (low_l <= low_r) {
+        stack.push_back(node.rightChild());
+        stack.push_back(node.leftChild());
+      } else {
+        stack.push_back(node.leftChild());
+        stack.push_back(node.rightChild());
+      }
+      continue;
+    }
+    const fcl::Triangle& t = mesh.tri_indices[node.primitiveId()];
+    for (int k = 0; k < 3; ++k) {
+      const Vector3d v = mesh_in_box * mesh.vertices[t[k]];
+      const double height = side * v[axis] - half[axis];
+      if (height < least) {
+        least = height;
+        lowest = v;
+      }
+    }
+  }
+  if (!(least > 0)) return false;
+  // The lowest vertex's distance from the box: equal to its height when it lies over the
+  // face.
+  const double above = (lowest.cwiseAbs() - half).cwiseMax(0.0).norm();
+  const double rounding = 64 * std::numeric_limits<double>::epsilon() * (lowest.norm() + half.norm());
+  if (!(above <= least + rounding)) return false;
+  Vector3d foot = lowest;
+  foot[axis] = side * half[axis];
+  const Vector3d outward = side * box_pose.linear().col(axis);
+  out.distance = least;
+  out.on_a = box_pose * (mesh_is_a ? lowest : foot);
+  out.on_b = box_pose * (mesh_is_a ? foot : lowest);
+  out.normal = mesh_is_a ? Vector3d(-outward) : outward;
+  return true;
+}
+
 }  // namespace bondsim::geometry

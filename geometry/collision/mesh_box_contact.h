@@ -31,4 +31,17 @@ std::vector<ContactPoint> mesh_box_contacts(const fcl::BVHModel<fcl::OBBRSSd>& m
                                             const Eigen::Vector3d& box_size,
                                             const Eigen::Isometry3d& box_pose, bool mesh_is_a);
 
+// The distance of a mesh apart from a box, when a face of the box proves it: the plane
+// of that face bounds the box, so the mesh's least height above the plane (reached at a
+// vertex: found by a branch and bound down the hierarchy, each node bounded by its
+// oriented box) is a lower bound on the distance, and that vertex's distance from the box
+// an upper bound; they agree when the vertex lies over the face (a link above the
+// ground).  The face is the one the mesh's root box lies farthest out of.  Fills `out`
+// (the vertex, its foot on the face, the face's normal turned from A to B) and returns
+// true when both bounds agree to rounding and the gap is positive; else false (the
+// caller asks FCL's distance).
+bool mesh_box_distance_by_face(const fcl::BVHModel<fcl::OBBRSSd>& mesh, const Eigen::Isometry3d& mesh_pose,
+                               const Eigen::Vector3d& box_size, const Eigen::Isometry3d& box_pose,
+                               bool mesh_is_a, ContactPoint& out);
+
 }  // namespace bondsim::geometry

@@ -95,8 +95,9 @@ ShapePairResult query_shapes(const FclShape& a, const Eigen::Isometry3d& pose_a,
   const fcl::Transform3d fb(inv * tb);
 
   ShapePairResult r;
-  // A mesh against a box: the intersecting triangles first, exact (mesh_box_contact.h),
-  // and FCL's distance only when none is found (it gives no depth for a mesh).
+  // A mesh against a box: the intersecting triangles first, exact (mesh_box_contact.h);
+  // none, the distance proven by a face of the box when it can be; FCL's distance only
+  // when neither answers (it gives no depth for a mesh).
   if (a.is_mesh != b.is_mesh) {
     const FclShape& mesh = a.is_mesh ? a : b;
     const FclShape& other = a.is_mesh ? b : a;
@@ -107,6 +108,11 @@ ShapePairResult query_shapes(const FclShape& a, const Eigen::Isometry3d& pose_a,
       if (!r.contacts.empty()) {
         r.distance = r.contacts.front().distance;
         for (const auto& c : r.contacts) r.distance = std::min(r.distance, c.distance);
+        return r;
+      }
+      if (mesh_box_distance_by_face(*bvh, a.is_mesh ? ta : tb, box->size, a.is_mesh ? tb : ta, a.is_mesh,
+                                    r.nearest)) {
+        r.distance = r.nearest.distance;
         return r;
       }
     }

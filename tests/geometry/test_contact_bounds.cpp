@@ -16,6 +16,7 @@
 #include "geometry/collision/convex_penetration.h"
 #include "geometry/collision/fcl_shape.h"
 #include "geometry/collision/mesh_box_contact.h"
+#include "geometry/collision/pair_query.h"
 #include "geometry/collision/point_depth.h"
 #include "tests/geometry/test_meshes.h"
 
@@ -140,4 +141,60 @@ TEST(MeshBoxContact, EachTriangleAsConvexContactGivesIt) {
     EXPECT_EQ(static_cast<int>(contacts.size()), expected);
     EXPECT_NEAR(deepest, -1.5, 1e-9);  // the lowest corner
   }
+}
+
+TEST(MeshBoxContact, DistanceProvenByAFace) {
+  // The prism mesh turned and raised so that its lowest vertex is `gap` above the
+  // ground: the distance is the gap, from that vertex straight down (hand geometry),
+  // within 1e-9 mm; through query_contacts the same, mesh as A.  Over the ground's edge
+  // (the lowest vertex beyond the face) the face proves nothing and FCL's distance
+  // answers instead.
+  const bg::TriangleSoup soup = bt::prism_mesh(16, 8, 20);
+  bg::CollisionShape mesh_shape;
+  mesh_shape.geometry = bg::MeshShape{std::make_shared<const bg::TriangleSoup>(soup)};
+  mesh_shape.source = "prism";
+  const bg::FclShape mesh = bg::make_fcl_shape(mesh_shape);
+  const auto& bvh = dynamic_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(*mesh.geometry);
+  bg::CollisionShape ground_shape;
+  ground_shape.geometry = bg::BoxShape{Vector3d(1000, 1000, 100)};
+  ground_shape.local.translation() = Vector3d(0, 0, -50);
+  ground_shape.source = "ground";
+  const bg::FclShape ground = bg::make_fcl_shape(ground_shape);
+  for (const double angle : {0.0, 0.4, 1.3})
+    for (const double gap : {1e-6, 0.5, 30.0}) {
+      Isometry3d at = Isometry3d::Identity();
+      at.linear() = Eigen::AngleAxisd(angle, Vector3d(1, -2, 0.3).normalized()).toRotationMatrix();
+      double lowest = 1e300;
+      for (const auto& p : soup.positions) lowest = std::min(lowest, (at * p).z());
+      at.translation() = Vector3d(40, -70, gap - lowest);
+      // The witness on the mesh: one of its vertices at the gap (unturned, the whole
+      // bottom is), its foot straight below on the ground's face.
+      auto a_lowest_vertex = [&](const Vector3d& x) {
+        bool found = false;
+        for (const auto& p : soup.positions) found = found || (at * p - x).norm() < 1e-9;
+        return found && std::abs(x.z() - gap) < 1e-9;
+      };
+      bg::ContactPoint p;
+      ASSERT_TRUE(bg::mesh_box_distance_by_face(bvh, at, Vector3d(1000, 1000, 100), ground_shape.local, true, p));
+      EXPECT_NEAR(p.distance, gap, 1e-9);
+      EXPECT_TRUE(a_lowest_vertex(p.on_a)) << p.on_a.transpose();
+      EXPECT_LT((p.on_b - Vector3d(p.on_a.x(), p.on_a.y(), 0)).norm(), 1e-9);
+      EXPECT_LT((p.normal + Vector3d::UnitZ()).norm(), 1e-15);
+      bg::ContactPoint q;
+      ASSERT_TRUE(bg::mesh_box_distance_by_face(bvh, at, Vector3d(1000, 1000, 100), ground_shape.local, false, q));
+      EXPECT_LT((q.normal - Vector3d::UnitZ()).norm(), 1e-15);
+      EXPECT_TRUE(a_lowest_vertex(q.on_b)) << q.on_b.transpose();
+      const auto r = bg::query_contacts({mesh}, at, {ground}, Isometry3d::Identity(), 0);
+      ASSERT_EQ(r.size(), 1u);
+      EXPECT_NEAR(r[0].distance, gap, 1e-9);
+    }
+  // Beyond the ground's edge x = 500, 3 mm above its top and 4 mm out: no proof by the
+  // face; the query's distance (FCL's) is from the lowest corner to the edge, 5 mm.
+  Isometry3d out = Isometry3d::Identity();
+  out.translation() = Vector3d(500 + 4 + 8, 0, 3);  // the prism's corner at x = +8
+  bg::ContactPoint p;
+  EXPECT_FALSE(bg::mesh_box_distance_by_face(bvh, out, Vector3d(1000, 1000, 100), ground_shape.local, true, p));
+  const auto r = bg::query_contacts({mesh}, out, {ground}, Isometry3d::Identity(), 0);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_NEAR(r[0].distance, 5.0, 1e-9);
 }
