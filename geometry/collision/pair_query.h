@@ -4,6 +4,9 @@
 // B, all in the frame the poses are given in (the scene's root frame) and its units.
 //
 // Every shape of A is queried against every shape of B:
+//   - a mesh against a box: the mesh's triangles that meet the box, each with its exact
+//     depth (mesh_box_contact.h); none, the distance proven by a face of the box when it
+//     can be; else as below;
 //   - separated (FCL distance > 0): the nearest points, normal along them;
 //   - the primitive pairs FCL solves in closed form (box-box, sphere-box, sphere-sphere,
 //     sphere-cylinder), penetrating or touching (FCL distance <= 0): FCL collide with
@@ -11,9 +14,10 @@
 //     gives -1 or 0 there, with no depth);
 //   - every other primitive pair (a cylinder, cone or convex shape against a box,
 //     cylinder, cone or convex), on both sides of touching: one point from the support
-//     functions (convex_penetration.h), exact to rounding, with GJK's normal as one more
-//     candidate when apart (GJK's answer stands if it is farther apart by more than its
-//     error: the support-function gap is never above the true distance).
+//     functions (convex_penetration.h), exact to rounding: taken at once when their
+//     bounds certify it, else with GJK's normal as one more candidate when apart (GJK's
+//     answer stands if it is farther apart by more than its error: the support-function
+//     gap is never above the true distance).
 // FCL 0.7's conventions differ by path (see pair_query.cpp); this file turns them into
 // one: depth >= 0, normal from A to B in the root frame, on_a the deepest point of A
 // (inside B), on_b the deepest point of B, on_b = on_a - depth * normal.
