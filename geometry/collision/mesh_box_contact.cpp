@@ -86,22 +86,33 @@ std::vector<ContactPoint> mesh_box_contacts(const fcl::BVHModel<fcl::OBBRSSd>& m
                                             const Eigen::Isometry3d& box_pose, bool mesh_is_a) {
   std::vector<ContactPoint> out;
   if (mesh.getNumBVs() == 0) return out;
-  const Eigen::Isometry3d box_in_mesh = mesh_pose.inverse() * box_pose;
-  const Eigen::Isometry3d mesh_in_box = box_in_mesh.inverse();
+  const Eigen::Isometry3d mesh_in_box = box_pose.inverse() * mesh_pose;
   const Vector3d half = 0.5 * box_size;
-  fcl::OBBd box;
-  box.axis = box_in_mesh.linear();
-  box.To = box_in_mesh.translation();
-  box.extent = half;
-  std::vector<int> stack{0};
+  // Each node's oriented box, seen in the box's frame as its centre and its reach along
+  // the box's axes (the half extents of its bounding box there): apart from the box along
+  // an axis, nothing below it can meet the box; inside the box along all three, every
+  // triangle below does, and the nodes below need no test.  (A node that is apart only
+  // along another axis is walked down: its triangles' own test rejects them.)
+  struct Entry {
+    int id;
+    bool inside;
+  };
+  std::vector<Entry> stack{{0, false}};
   while (!stack.empty()) {
-    const int id = stack.back();
+    const Entry entry = stack.back();
     stack.pop_back();
-    const auto& node = mesh.getBV(id);
-    if (!node.bv.obb.overlap(box)) continue;
+    const auto& node = mesh.getBV(entry.id);
+    bool inside = entry.inside;
+    if (!inside) {
+      const fcl::OBBd& obb = node.bv.obb;
+      const Vector3d centre = mesh_in_box * obb.To;
+      const Vector3d reach = (mesh_in_box.linear() * obb.axis).cwiseAbs() * obb.extent;
+      if (((centre.cwiseAbs() - reach).array() > half.array()).any()) continue;
+      inside = ((centre.cwiseAbs() + reach).array() <= half.array()).all();
+    }
     if (!node.isLeaf()) {
-      stack.push_back(node.leftChild());
-      stack.push_back(node.rightChild());
+      stack.push_back({node.leftChild(), inside});
+      stack.push_back({node.rightChild(), inside});
       continue;
     }
     const fcl::Triangle& t = mesh.tri_indices[node.primitiveId()];

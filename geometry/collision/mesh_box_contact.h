@@ -1,12 +1,13 @@
 #pragma once
 // The contacts of a triangle mesh penetrating a box, exact: FCL's bounding-volume
-// hierarchy of the mesh (fcl_shape.h) is walked down to the triangles whose oriented
-// boxes meet the box, and each triangle is tested against the box on the separating
-// axes of two polytopes (the box's three face normals, the triangle's normal, the nine
-// cross products of their edges), which hold the exact least separating translation:
-// a triangle meets the box when it overlaps it along every axis, and its penetration
-// depth is the least overlap.  This replaces FCL's collide for the pair, whose
-// per-triangle EPA was the time of a mesh query (and is approximate).
+// hierarchy of the mesh (fcl_shape.h) is walked down to the triangles whose nodes'
+// oriented boxes reach the box along its axes (a node inside the box along all three
+// takes its triangles untested), and each triangle is tested against the box on the
+// separating axes of two polytopes (the box's three face normals, the triangle's normal,
+// the nine cross products of their edges), which hold the exact least separating
+// translation: a triangle meets the box when it overlaps it along every axis, and its
+// penetration depth is the least overlap.  This replaces FCL's collide for the pair,
+// whose per-triangle EPA was the time of a mesh query (and is approximate).
 //
 // One point per intersecting triangle, in the convention of pair_query.h: distance =
 // -depth, normal the axis from A towards B, on_a A's deepest point along it (B's point
