@@ -2,8 +2,8 @@
 # The contact query benchmark: time per pair of geometry::query_contacts (what
 # SceneContacts runs per Contact and exchange) for primitive pairs and for the IRB 1600
 # CAD meshes against a box, each beside bare FCL distance on the same poses (thread CPU
-# time, medians over the rounds).  The CAD
-# part needs ../shared/meshes/abb_irb1600_6_12/ beside the source tree (else skipped).
+# time, medians over the rounds).  The CAD part needs ../shared/meshes/abb_irb1600_6_12/
+# beside the source tree (else skipped).
 #   bench/contact/run.sh [BUILD_DIR] [contact_bench options: --rounds N --reps N --meshes DIR --only TEXT]
 # BUILD_DIR defaults to build/release (an optimised build: .ci/build release).
 set -euo pipefail
