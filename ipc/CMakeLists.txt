@@ -5,12 +5,19 @@
 #   fifo/      the FIFO pair: private directory, stale detection, open order
 #   tcp/       listen/connect, TCP_NODELAY, addresses, tokens
 #   session/   Server (visualizer side) and Client (dynamics side)
-add_library(bondsim_ipc
+# The protocol alone (frames, codec, handshake rules): no transport, no Boost; what the
+# decoder's fuzz harness links (fuzz/).
+add_library(bondsim_ipc_protocol
   protocol/messages.cpp
   protocol/wire.cpp
   protocol/encode.cpp
   protocol/decode.cpp
   protocol/handshake.cpp
+)
+target_include_directories(bondsim_ipc_protocol PUBLIC ${PROJECT_SOURCE_DIR})
+bondsim_defaults(bondsim_ipc_protocol)
+
+add_library(bondsim_ipc
   transport/reactor.cpp
   transport/readiness.cpp
   transport/connection.cpp
@@ -30,5 +37,5 @@ add_library(bondsim_ipc
   session/client.cpp
 )
 target_include_directories(bondsim_ipc PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(bondsim_ipc PUBLIC Boost::headers Threads::Threads)
+target_link_libraries(bondsim_ipc PUBLIC bondsim_ipc_protocol Boost::headers Threads::Threads)
 bondsim_defaults(bondsim_ipc)

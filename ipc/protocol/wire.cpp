@@ -39,6 +39,13 @@ void WireReader::short_payload(std::size_t n, std::string_view field) const {
 std::string WireReader::str(std::string_view field) {
   const std::uint64_t at = offset();
   const std::uint16_t n = u16(field);
+  // Reported where the string begins, at its length, like a bad count and bad UTF-8.
+  if (remaining() < n) {
+    throw_malformed(at,
+                    std::string(frame_) + " " + std::string(field) + " of " + std::to_string(n) +
+                        " bytes, but only " + std::to_string(remaining()) + " are left in the payload",
+                    "a string within the payload (the length field disagrees with the content)");
+  }
   const std::uint8_t* b = take(n, field);
   std::string s(b, b + n);
   if (!is_utf8(s)) {

@@ -83,6 +83,13 @@ struct Server::Impl {
         SessionSummary s = serve_session(*c, options, handler, [this](const std::string& t) { report(t); });
         c.reset();  // closes our ends, so a client still holding its own sees end of stream
         if (!s.started && s.end == SessionEnd::PeerLost) continue;  // not a session: wait on
+        if (!s.welcomed && s.end != SessionEnd::Stopped) {
+          // A refused handshake is not the session: a stray or hostile client must not
+          // end the server its real client is about to connect to.
+          if (options.on_refused) options.on_refused(s);
+          report("waiting for a client on " + describe());
+          continue;
+        }
         last = std::move(s);
         if (options.on_session_end) options.on_session_end(last);
         if (!options.persist || last.end == SessionEnd::Stopped) return;

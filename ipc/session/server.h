@@ -4,7 +4,9 @@
 // token), answers WELCOME or REJECT, then answers every STATE with the PROBE the
 // handler computes (same sequence number and time), until BYE, end of stream (the
 // client died: reported, never a crash), a protocol error, or stop().  With `persist`
-// it then waits for the next client.
+// it then waits for the next client.  A client whose handshake fails (wrong token,
+// mismatch, garbage, no HELLO in time) is refused and is not a session: the server
+// waits on for its client, persistent or not, so a stray peer cannot end it.
 //
 //   auto server = Server::on_pipe("robot", options);   // or Server::on_tcp("5000", ...)
 //   server->start([&](const State& s) { return scene.probe(s); });
@@ -39,8 +41,11 @@ struct ServerOptions {
   std::function<void(const std::string&)> report;
   // Called on the listener thread when a session has ended (after its report), before
   // the next client is awaited: a persistent server's program finishes its per-session
-  // work here (the visualizer's frames).  Not called for a client that left without a byte.
+  // work here (the visualizer's frames).  Called only for sessions (a WELCOME was sent).
   std::function<void(const SessionSummary&)> on_session_end;
+  // Called on the listener thread for a client refused in the handshake (after its
+  // report), before the server waits on.  Not called for one that left without a byte.
+  std::function<void(const SessionSummary&)> on_refused;
 };
 
 enum class SessionEnd {
@@ -62,6 +67,7 @@ struct SessionSummary {
   double last_t = 0.0;
   std::string message;         // one line saying what happened
   bool started = false;        // the client sent at least one byte
+  bool welcomed = false;       // the handshake succeeded: this was a session
   bool ok() const { return end == SessionEnd::Bye; }
 };
 
@@ -85,7 +91,8 @@ class Server {
 
   void start(Handler handler);
   void start(ContactHandler handler);
-  // Until the listener ends: after one session, or after stop() with `persist`.  Returns
+  // Until the listener ends: after one session, or after stop() with `persist` (refused
+  // handshakes do not count).  Returns
   // the last session's summary; rethrows an error that ended the listener itself.
   SessionSummary wait();
   // wait() for at most `timeout`; nullopt if the listener is still running.

@@ -43,6 +43,12 @@ class Session {
       try {
         other = c_.receive_into(state_, deadline_after(o_.idle_timeout));
       } catch (const Error& e) {
+        if (e.kind() == Error::Kind::Timeout) {
+          // Told to stop by its idle timeout: a client that is merely slow learns why.
+          try_send(c_, Bye{s_.last_seq});
+          return end(SessionEnd::TimedOut, "nothing from " + c_.peer() + " while waiting for the next STATE for " +
+                                               seconds_text(o_.idle_timeout) + " (idle timeout); said BYE");
+        }
         return fail_on(e, "while waiting for the next STATE");
       }
       if (!other) {
@@ -50,7 +56,12 @@ class Session {
         continue;
       }
       const Message& m = *other;
-      if (std::holds_alternative<Bye>(m)) {
+      if (auto* bye = std::get_if<Bye>(&m)) {
+        if (bye->seq != s_.last_seq) {
+          return protocol_error("BYE seq " + std::to_string(bye->seq) + " after STATE seq " +
+                                    std::to_string(s_.last_seq),
+                                "the seq of the last STATE sent (" + std::to_string(s_.last_seq) + ")");
+        }
         try_send(c_, Bye{s_.last_seq});
         return end(SessionEnd::Bye, c_.peer() + " said BYE after " + std::to_string(s_.states) + " STATEs");
       } else if (auto* e = std::get_if<ErrorReport>(&m)) {
@@ -93,6 +104,9 @@ class Session {
       end(SessionEnd::ProtocolError, "rejected " + c_.peer() + ": " + why);
       return false;
     }
+    if (o_.offer.token.empty() && !hello->token.empty()) {
+      report_("note: " + c_.peer() + software(*hello) + " sent a token, but this server requires none; accepted");
+    }
     if (auto why = check_hello(*hello, o_.offer)) {
       try_send(c_, Reject{*why});
       end(SessionEnd::Rejected, "rejected " + c_.peer() + software(*hello) + ": " + *why);
@@ -106,6 +120,7 @@ class Session {
       fail_on(e, "while sending WELCOME");
       return false;
     }
+    s_.welcomed = true;
     report_("serving " + c_.peer() + software(*hello) + ": " + std::to_string(signals_) + " signals in, " +
             std::to_string(o_.offer.probes.size()) + " probes out" +
             (pairs_.empty() ? std::string() : ", " + std::to_string(pairs_.size()) + " contact pairs"));
@@ -115,12 +130,12 @@ class Session {
   bool answer(const State& st) {
     if (st.seq <= s_.last_seq) {
       protocol_error("STATE " + at_text(st.seq, st.t) + " after seq " + std::to_string(s_.last_seq),
-                     "increasing sequence numbers");
+                     "increasing sequence numbers", st.seq);
       return false;
     }
     if (st.values.size() != signals_) {
       protocol_error("STATE " + at_text(st.seq, st.t) + " with " + std::to_string(st.values.size()) + " values",
-                     std::to_string(signals_) + " as announced in HELLO");
+                     std::to_string(signals_) + " as announced in HELLO", st.seq);
       return false;
     }
     ProbeReply reply;
@@ -177,16 +192,17 @@ class Session {
     return std::nullopt;
   }
 
-  SessionSummary protocol_error(const std::string& found, const std::string& expected) {
+  // `seq`: the STATE the ERROR concerns, 0 for one about no STATE (docs/protocol.md 2.1).
+  SessionSummary protocol_error(const std::string& found, const std::string& expected, std::uint64_t seq = 0) {
     const std::string text = "error: " + found + ", expected " + expected;
-    try_send(c_, ErrorReport{s_.last_seq, text});
+    try_send(c_, ErrorReport{seq, text});
     return end(SessionEnd::ProtocolError, "from " + c_.peer() + ": " + text);
   }
 
   SessionSummary fail_on(const Error& e, const std::string& when) {
     switch (e.kind()) {
       case Error::Kind::Malformed:
-        try_send(c_, ErrorReport{s_.last_seq, e.what()});
+        try_send(c_, ErrorReport{0, e.what()});  // a broken frame concerns no STATE
         return end(SessionEnd::ProtocolError, e.what());
       case Error::Kind::Timeout:
         return end(SessionEnd::TimedOut, "nothing from " + c_.peer() + " " + when + " for " +

@@ -24,6 +24,7 @@ add_executable(ipc_transport_tests
   fifo_setup_test.cpp
   tcp_token_test.cpp
   contact_session_test.cpp
+  protocol_promises_test.cpp
 )
 target_link_libraries(ipc_transport_tests PRIVATE bondsim_ipc GTest::gtest_main)
 target_compile_definitions(ipc_transport_tests PRIVATE IPC_TEST_PEER_PATH="$<TARGET_FILE:ipc_test_peer>")

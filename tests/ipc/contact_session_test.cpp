@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "ipc/protocol/error.h"
+#include "refusals.h"
 #include "two_process.h"
 
 namespace bondsim::ipc::testing {
@@ -113,7 +114,10 @@ TEST_P(ContactSession, ClientWithoutPairsHasAVersionOneSession) {
 }
 
 TEST_P(ContactSession, UnknownPairIsRejectedByNameOnBothSides) {
-  auto server = local_server(contact_server_options());
+  Refusals refused;
+  ServerOptions so = contact_server_options();
+  so.on_refused = refused.callback();
+  auto server = local_server(so);
   server->start(contact_handler());
   ClientOptions o = client_options();
   o.contacts = {"Tip", "Floor"};
@@ -122,7 +126,7 @@ TEST_P(ContactSession, UnknownPairIsRejectedByNameOnBothSides) {
                       "expected one of: Tip, Box, Wall"),
             std::string::npos)
       << text;
-  const auto end = server->wait_for(std::chrono::seconds(10));
+  const auto end = refused.wait(1);
   ASSERT_TRUE(end.has_value());
   EXPECT_EQ(end->end, SessionEnd::Rejected);
   EXPECT_NE(end->message.find("contact pair 'Floor' is not declared"), std::string::npos) << end->message;
@@ -137,6 +141,9 @@ TEST_P(ContactSession, ServerProcessWithoutPairsRejectsAClientThatAsks) {
   EXPECT_NE(text.find("contact pair 'Tip' is not declared by 'fake visualizer', expected one of: (none)"),
             std::string::npos)
       << text;
+  // Refused, not served: the server waits on; the test's end kills it.
+  Client c = Client::connect(endpoint(), client_options());
+  c.bye();
   const auto status = server->wait();
   ASSERT_TRUE(status.has_value());
   EXPECT_NE(server->stderr_text().find("contact pair 'Tip' is not declared"), std::string::npos)

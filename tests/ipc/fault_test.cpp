@@ -2,6 +2,8 @@
 // side notices within a second and says so), garbage, truncated frames, a huge length
 // field, wrong magic or version, a peer that never answers, a server that is not there.
 #include <gtest/gtest.h>
+
+#include <atomic>
 #include <signal.h>
 #include <sys/wait.h>
 
@@ -9,6 +11,7 @@
 #include <boost/asio/ip/tcp.hpp>
 
 #include "ipc/protocol/error.h"
+#include "refusals.h"
 #include "two_process.h"
 
 namespace bondsim::ipc::testing {
@@ -46,14 +49,22 @@ TEST_P(Fault, ServerKilledWhileTheClientWaits) {
   o.reply_timeout = 20s;  // longer than the test: only the death can end the wait
   Client c = Client::connect(endpoint(), o);
   for (std::uint64_t seq = 1; seq <= 3; ++seq) c.exchange(seq, fake_time(seq), fake_joints(seq, 6));
+  // The server is killed once it holds STATE 4 unanswered (its line says so); the bound
+  // is measured from the kill, whenever the loaded machine gets round to it.
+  std::atomic<std::int64_t> killed_at_ns{0};
+  bool saw_state = false;
   std::thread killer([&] {
-    std::this_thread::sleep_for(200ms);
+    saw_state = server->expect_line("silent after STATE seq 4", 20s).has_value();
+    killed_at_ns = std::chrono::steady_clock::now().time_since_epoch().count();
     server->kill(SIGKILL);
   });
   const Thrown t = thrown_by([&] { c.exchange(4, fake_time(4), fake_joints(4, 6)); });
+  const auto noticed_at = std::chrono::steady_clock::now();
   killer.join();
+  EXPECT_TRUE(saw_state) << server->stderr_text();
   EXPECT_EQ(t.kind, Error::Kind::PeerLost) << t.text;
-  EXPECT_LT(t.after, 200ms + kNoticeWithin) << t.text;
+  const std::chrono::steady_clock::time_point killed_at{std::chrono::steady_clock::duration(killed_at_ns.load())};
+  EXPECT_LT(noticed_at - killed_at, kNoticeWithin) << t.text;
   EXPECT_NE(t.text.find("lost the connection while waiting for the PROBE of STATE seq 4"), std::string::npos) << t.text;
 }
 
@@ -90,8 +101,7 @@ TEST_P(Fault, ClientKilledMidRun) {
   auto server = local_server(server_options());
   server->start(fake_handler());
   auto client = spawn_client(*server, {"--count", "0"});  // exchanges until killed
-  ASSERT_TRUE(client->expect_line("running").has_value()) << client->stderr_text();
-  std::this_thread::sleep_for(50ms);
+  ASSERT_TRUE(client->expect_line("running").has_value()) << client->stderr_text();  // mid-run
   const auto killed_at = std::chrono::steady_clock::now();
   client->kill(SIGKILL);
   const auto end = server->wait_for(5s);
@@ -212,10 +222,16 @@ TEST_P(Fault, MalformedFramesFromAClient) {
   };
   for (const auto& k : cases) {
     SCOPED_TRACE(k.behaviour);
-    auto server = local_server(server_options());
+    // A bad first frame is a refused handshake (the server waits on); a later one ends
+    // the session.
+    const bool in_handshake = std::string(k.behaviour).rfind("late-", 0) != 0;
+    Refusals refused;
+    ServerOptions o = server_options();
+    o.on_refused = refused.callback();
+    auto server = local_server(o);
     server->start(fake_handler());
     auto client = spawn_client(*server, {"--behaviour", k.behaviour});
-    const auto end = server->wait_for(5s);
+    const auto end = in_handshake ? refused.wait(1, 5s) : server->wait_for(5s);
     ASSERT_TRUE(end.has_value());
     EXPECT_EQ(end->end, k.end) << end->message;
     EXPECT_NE(end->message.find(k.server_says), std::string::npos) << end->message;
@@ -232,12 +248,14 @@ TEST_P(Fault, ClientThatNeverSendsHelloTimesOut) {
     GTEST_SKIP() << "a FIFO writer that never writes is invisible to the reader (no event until "
                     "data or hang-up), so over pipes there is no handshake to time out";
   }
+  Refusals refused;
   ServerOptions o = server_options();
   o.handshake_timeout = 300ms;
+  o.on_refused = refused.callback();
   auto server = local_server(o);
   server->start(fake_handler());
   auto client = spawn_client(*server, {"--behaviour", "silent"});
-  const auto end = server->wait_for(5s);
+  const auto end = refused.wait(1, 5s);
   ASSERT_TRUE(end.has_value());
   EXPECT_EQ(end->end, SessionEnd::TimedOut) << end->message;
   EXPECT_NE(end->message.find("no HELLO from the client"), std::string::npos) << end->message;

@@ -111,13 +111,16 @@ TEST(ProtocolMalformed, PayloadTooShortForItsStrings) {
   Bytes b = encode(Reject{"abc"});
   put32(b, 8, 4);  // u16 length says 3 bytes but only 2 follow within the payload
   b.resize(kHeaderSize + 4);
-  EXPECT_NE(error_of(b).find("REJECT payload with only 2 bytes left for its reason"), std::string::npos);
+  // OFFSET is where the string begins (its length field, byte 28), as for bad UTF-8.
+  EXPECT_EQ(error_of(b),
+            "byte 28: error: REJECT reason of 3 bytes, but only 2 are left in the payload, expected a string "
+            "within the payload (the length field disagrees with the content)");
 }
 
 TEST(ProtocolMalformed, NonUtf8Text) {
   Bytes b = encode(ErrorReport{1, "ab"});
   b[kHeaderSize + 2] = 0xC0;  // overlong lead byte
-  EXPECT_NE(error_of(b).find("ERROR text that is not UTF-8"), std::string::npos);
+  EXPECT_EQ(error_of(b).rfind("byte 28: error: ERROR text that is not UTF-8", 0), 0u) << error_of(b);
 }
 
 TEST(ProtocolMalformed, NonFiniteTime) {

@@ -83,9 +83,14 @@ TEST_P(Session, ClientRejectedForSignalCountOnBothSides) {
   EXPECT_EQ(kind_of([&] { Client::connect(endpoint(), client_options(5)); }, &text), Error::Kind::Rejected);
   EXPECT_NE(text.find("rejected the handshake: the client sends 5 signals"), std::string::npos) << text;
   EXPECT_NE(text.find("expected 6, one per joint of 'fake visualizer'"), std::string::npos) << text;
+  // A refused handshake is not the session: the server (not persistent) waits on for a
+  // client that fits, serves it and exits with its BYE.
+  Client c = Client::connect(endpoint(), client_options());
+  EXPECT_EQ(c.exchange(1, 0.0, fake_joints(1, 6)).points.size(), 1u);
+  c.bye();
   const auto status = server->wait();
   ASSERT_TRUE(status.has_value());
-  EXPECT_EQ(WEXITSTATUS(*status), 1);
+  EXPECT_EQ(WEXITSTATUS(*status), 0) << server->stderr_text();
   EXPECT_NE(server->stderr_text().find("rejected the client"), std::string::npos) << server->stderr_text();
   EXPECT_NE(server->stderr_text().find("the client sends 5 signals"), std::string::npos);
 }

@@ -96,6 +96,7 @@ int raw_server(const Options& o) {
     std::vector<std::uint8_t> f = probe_frame(*s, o.probes.size(), pairs);
     const std::string& b = o.behaviour;
     if (b == "silent") {
+      say("silent after STATE seq " + std::to_string(s->seq));  // a condition for the test
       sleep_forever();
     } else if (b == "garbage") {
       const std::string junk = "GARBAGE GARBAGE GARBAGE GARBAGE!";
