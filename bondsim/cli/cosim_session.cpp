@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "diagnostics/source_error.h"
+#include "ipc/protocol/error.h"
 #include "ipc/session/endpoint.h"
 
 namespace bondsim::cli {
@@ -60,6 +61,10 @@ CosimSession::CosimSession(const CosimArgs& args, const std::string& model_file,
   try {
     exchange_ = std::make_unique<sinks::IpcExchange>(m, std::move(s));
   } catch (const std::exception& e) {
+    // A visualizer that refused the handshake waits on for another client (a refused
+    // handshake is not its session); ours will get none: stop it, then say how it ended.
+    const auto* refused = dynamic_cast<const ipc::Error*>(&e);
+    if (process_ && refused && refused->kind() == ipc::Error::Kind::Rejected) process_->stop();
     if (process_ && process_->wait_for(std::chrono::milliseconds(500)))
       throw std::runtime_error(std::string(e.what()) + " (" + started_text() + ")");
     throw;

@@ -125,7 +125,9 @@ VisualProcess::VisualProcess(const std::string& exe, const std::vector<std::stri
   }
 }
 
-VisualProcess::~VisualProcess() {
+VisualProcess::~VisualProcess() { stop(); }
+
+void VisualProcess::stop() {
   if (pid_ < 0 || status_) return;
   if (running()) {
     ::kill(pid_, SIGTERM);

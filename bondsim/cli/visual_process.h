@@ -33,6 +33,7 @@ class VisualProcess {
   VisualProcess(const std::string& exe, const std::vector<std::string>& args);
   // Still running: SIGTERM, up to 2 s, then SIGKILL; always reaped.
   ~VisualProcess();
+  void stop();  // the same, now
   VisualProcess(const VisualProcess&) = delete;
   VisualProcess& operator=(const VisualProcess&) = delete;
 

@@ -31,3 +31,18 @@ cosim_process_test(test_cosim_streaming)
 cosim_process_test(test_cosim_faults)
 cosim_process_test(test_cosim_contacts)
 cosim_process_test(test_cosim_contact_dynamics)
+cosim_process_test(test_cosim_serve_stop)
+# Two network namespaces joined by a veth pair (root only; skipped with the reason
+# elsewhere).
+cosim_process_test(test_cosim_netns)
+
+# serve with frames against an in-process client: no bondsim needed, so the
+# ThreadSanitizer tree (.ci/tsan) builds it with bondsim-visual alone.
+add_executable(test_serve_frames test_serve_frames.cpp)
+target_link_libraries(test_serve_frames PRIVATE bondsim_ipc bondsim_plot bondsim_test_support GTest::gtest_main)
+target_compile_definitions(test_serve_frames PRIVATE BONDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BONDSIM_EXE="" BONDSIM_VISUAL_EXE="$<TARGET_FILE:bondsim-visual>")
+add_dependencies(test_serve_frames bondsim-visual)
+bondsim_defaults(test_serve_frames)
+gtest_discover_tests(test_serve_frames DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp")

@@ -24,6 +24,9 @@ const std::string kIrbScript = ct::project_path("scripts/abb_irb1600_12.scn");
 // Long enough (250 s of simulated time: several seconds of wall time) that a kill
 // always lands mid-run.
 const std::vector<std::string> kLongIrbRun{"run", kIrbModel, "--t-end", "250"};
+// Mid-run: the run has written this many rows (a condition on the run itself, where a
+// progress line after a second of wall time raced runs faster or slower than that).
+constexpr std::size_t kMidRunRows = 100;
 
 pid_t visualizer_pid(const std::string& err) {
   const auto at = err.find("started bondsim-visual (pid ");
@@ -70,7 +73,7 @@ TEST(CosimFaults, VisualizerKilledStopsTheRunWithEveryRowWritten) {
   std::vector<std::string> args = kLongIrbRun;
   args.insert(args.end(), {"--with-visual", kIrbScript, "--visual-timeout", "60", "--out", d / "r.csv"});
   auto run = ct::start_bondsim(d, "run", args);
-  ASSERT_TRUE(run->wait_for_output("wall", milliseconds(60000), true)) << run->err();  // a progress line: mid-run
+  ASSERT_TRUE(ct::wait_for_csv_rows(*run, d / "r.csv", kMidRunRows, milliseconds(60000))) << run->err();
   const pid_t visual = visualizer_pid(run->err());
   ASSERT_GT(visual, 0) << run->err();
   ::kill(visual, SIGKILL);
@@ -103,7 +106,7 @@ TEST(CosimFaults, VisualizerKilledInStreamingModeStopsTheRun) {
   args.insert(args.end(), {"--with-visual", kIrbScript, "--exchange", "streaming", "--window", "32",
                            "--visual-timeout", "60", "--out", d / "r.csv"});
   auto run = ct::start_bondsim(d, "run", args);
-  ASSERT_TRUE(run->wait_for_output("wall", milliseconds(60000), true)) << run->err();
+  ASSERT_TRUE(ct::wait_for_csv_rows(*run, d / "r.csv", kMidRunRows, milliseconds(60000))) << run->err();
   ::kill(visualizer_pid(run->err()), SIGKILL);
   EXPECT_EQ(run->exit_code(milliseconds(30000)), 1) << run->err();
   EXPECT_NE(run->err().find("error: lost the visualizer at t = "), std::string::npos) << run->err();
@@ -151,7 +154,7 @@ TEST(CosimFaults, DynamicsKilledTheVisualizerKeepsItsFramesAndFails) {
   std::vector<std::string> args = kLongIrbRun;
   args.insert(args.end(), {"--visual", pipe, "--out", d / "r.csv"});
   auto run = ct::start_bondsim(d, "run", args);
-  ASSERT_TRUE(run->wait_for_output("wall", milliseconds(60000), true)) << run->err();
+  ASSERT_TRUE(ct::wait_for_csv_rows(*run, d / "r.csv", kMidRunRows, milliseconds(60000))) << run->err();
   run->kill(SIGKILL);
   const int code = serve->exit_code(milliseconds(30000));
   const std::string err = serve->err();
@@ -177,7 +180,7 @@ TEST(CosimFaults, DynamicsKilledAPersistentVisualizerServesTheNextClient) {
   std::vector<std::string> args = kLongIrbRun;
   args.insert(args.end(), {"--visual", pipe, "--out", d / "r1.csv"});
   auto first = ct::start_bondsim(d, "first", args);
-  ASSERT_TRUE(first->wait_for_output("wall", milliseconds(60000), true)) << first->err();
+  ASSERT_TRUE(ct::wait_for_csv_rows(*first, d / "r1.csv", kMidRunRows, milliseconds(60000))) << first->err();
   first->kill(SIGKILL);
   ASSERT_TRUE(serve->wait_for_output("waiting for the next client", milliseconds(30000), true)) << serve->err();
   EXPECT_FALSE(serve->wait(milliseconds(0))) << "a persistent visualizer exited: " << serve->err();
@@ -200,7 +203,7 @@ TEST(CosimFaults, InterruptedRunEndsTheSessionCleanly) {
   args.insert(args.end(), {"--with-visual", kIrbScript, "--frames", d / "frames", "--size", "32x24", "--out",
                            d / "r.csv"});
   auto run = ct::start_bondsim(d, "run", args);
-  ASSERT_TRUE(run->wait_for_output("wall", milliseconds(60000), true)) << run->err();
+  ASSERT_TRUE(ct::wait_for_csv_rows(*run, d / "r.csv", kMidRunRows, milliseconds(60000))) << run->err();
   run->kill(SIGINT);
   EXPECT_EQ(run->exit_code(milliseconds(60000)), 128 + SIGINT) << run->err();
   const std::string err = run->err();
@@ -224,7 +227,7 @@ TEST(CosimFaults, AVisualizerThatStopsAnsweringTimesOut) {
   std::vector<std::string> args = kLongIrbRun;
   args.insert(args.end(), {"--visual", pipe, "--visual-timeout", "1", "--out", d / "r.csv"});
   auto run = ct::start_bondsim(d, "run", args);
-  ASSERT_TRUE(run->wait_for_output("wall", milliseconds(60000), true)) << run->err();
+  ASSERT_TRUE(ct::wait_for_csv_rows(*run, d / "r.csv", kMidRunRows, milliseconds(60000))) << run->err();
   serve->kill(SIGSTOP);  // alive, holding its pipes, but silent
   const int code = run->exit_code(milliseconds(30000));
   serve->kill(SIGCONT);
@@ -261,6 +264,9 @@ TEST(CosimFaults, HandshakeMismatchIsAnErrorOnBothSides) {
   EXPECT_NE(err.find("bondsim: error: the server on pipe"), std::string::npos) << err;
   EXPECT_NE(err.find("rejected the handshake: " + why), std::string::npos) << err;
   EXPECT_NE(err.find("bondsim-visual serve: rejected the client"), std::string::npos) << err;  // its own stderr
+  // A refused handshake is not the visualizer's session: it waits on, and bondsim, its
+  // only client, stops it (BYE-less: no session) and says how it ended.
+  EXPECT_NE(err.find("bondsim-visual serve: SIGTERM: stopping"), std::string::npos) << err;
   EXPECT_NE(err.find("bondsim-visual (pid "), std::string::npos) << err;
   EXPECT_NE(err.find("exited with status 1"), std::string::npos) << err;
 }

@@ -9,6 +9,7 @@ add_executable(bondsim-visual
   cmd_contacts.cpp
   cmd_render.cpp
   cmd_serve.cpp
+  stop_signals.cpp
 )
 target_link_libraries(bondsim-visual PRIVATE bondsim_visual_scene bondsim_visual_contacts bondsim_visual_render bondsim_visual_serve CLI11::CLI11)
 bondsim_defaults(bondsim-visual)

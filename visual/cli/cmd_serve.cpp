@@ -4,11 +4,13 @@
 // script's joints and probes in the handshake, answers every STATE with the probes at
 // those joint values, renders a frame every 1/fps of simulated time, and ends with the
 // session: 0 after BYE, 1 when the dynamics was lost or the session failed (the frames
-// written so far stay).  With --persist it waits for the next client instead.
+// written so far stay).  With --persist it waits for the next client instead.  SIGINT,
+// SIGTERM and SIGHUP stop it as the protocol says: BYE to the client being served.
 // This file maps the command line onto visual/serve and ipc/session.
 
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +18,7 @@
 #include "ipc/session/server.h"
 #include "visual/cli/commands.h"
 #include "visual/cli/scene_options.h"
+#include "visual/cli/stop_signals.h"
 #include "visual/cli/view_options.h"
 #include "visual/render/scene_bounds.h"
 #include "visual/serve/scene_service.h"
@@ -52,6 +55,15 @@ FramePipelineSettings pipeline_settings(const Scene& scene, const ServeCommandOp
 }
 
 int serve(const ServeCommandOptions& o) {
+  // First, before any thread exists (stop_signals.h); a signal may come before the server.
+  std::mutex server_mutex;
+  ipc::Server* running = nullptr;
+  const StopOnSignals signals([&](int sig) {
+    std::cerr << "bondsim-visual serve: " << signal_name(sig) << ": stopping (BYE to a client being served)"
+              << std::endl;
+    std::lock_guard lock(server_mutex);
+    if (running) running->stop();
+  });
   apply_gl_threads(o.view);
   const Scene scene = load_scene_or_throw(o.scene);
   ServeSettings settings;
@@ -74,6 +86,20 @@ int serve(const ServeCommandOptions& o) {
   std::unique_ptr<ipc::Server> server = o.pipe.empty() ? ipc::Server::on_tcp(o.listen, std::move(server_options))
                                                        : ipc::Server::on_pipe(o.pipe, std::move(server_options));
   server->start([&](const ipc::State& s, std::span<const std::size_t> pairs) { return service.answer(s, pairs); });
+  // Registered for the signal thread while it lives; unregistered before it is destroyed.
+  struct Registration {
+    std::mutex& mutex;
+    ipc::Server*& slot;
+    ~Registration() {
+      std::lock_guard lock(mutex);
+      slot = nullptr;
+    }
+  } registration{server_mutex, running};
+  {
+    std::lock_guard lock(server_mutex);
+    running = server.get();
+    if (signals.received() != 0) server->stop();
+  }
   // A machine-readable line for scripts and tests: the server accepts clients from now on.
   std::cout << "ready " << (o.pipe.empty() ? "tcp " + std::to_string(server->port()) : "pipe " + o.pipe)
             << std::endl;
@@ -86,8 +112,8 @@ int serve(const ServeCommandOptions& o) {
     if (end.ok())
       std::cerr << "bondsim-visual serve: error: not every frame was written (see above)\n";
     else
-      std::cerr << "bondsim-visual serve: error: the session ended without BYE (" << ipc::end_name(end.end)
-                << "), see above\n";
+      std::cerr << "bondsim-visual serve: error: the session ended without the client's BYE ("
+                << ipc::end_name(end.end) << "), see above\n";
     return 1;
   }
   return 0;
