@@ -30,11 +30,34 @@ function(bondsim_defaults target)
     -Wconversion -Wsign-conversion -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
     # GCC 12 reports impossible overlaps inside libstdc++'s std::string at -O2/-O3
     # (GCC bug 105329): a false positive in the standard library, not in our code.
-    -Wno-restrict)
+    # (clang, for the fuzz harnesses, has no such warning.)
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
   if(BONDSIM_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
 endfunction()
+
+# libFuzzer harnesses (fuzz/, docs/fuzzing.md): clang only, everything instrumented for
+# coverage and checked by ASan+UBSan; build only their targets (fuzz_harnesses).
+option(BONDSIM_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang)" OFF)
+if(BONDSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "BONDSIM_FUZZ needs clang (libFuzzer), e.g. CXX=clang++ CC=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ThreadSanitizer, for the threaded parts and their tests (.ci/tsan); not with the above.
+option(BONDSIM_TSAN "Build with ThreadSanitizer" OFF)
+if(BONDSIM_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+  # ThreadSanitizer does not model Asio's standalone fences (GCC: -Wtsan); without them
+  # Asio orders its handlers by the scheduler's mutex alone, which TSan does follow.
+  add_compile_definitions(BOOST_ASIO_DISABLE_FENCED_BLOCK)
+endif()
 
 if(BONDSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -75,6 +98,9 @@ if(BONDSIM_BUILD_TESTS)
 endif()
 if(BONDSIM_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(BONDSIM_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 include(cmake/install.cmake)
 include(cmake/precompiled_headers.cmake)
