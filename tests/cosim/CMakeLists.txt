@@ -36,8 +36,8 @@ cosim_process_test(test_cosim_serve_stop)
 # elsewhere).
 cosim_process_test(test_cosim_netns)
 
-# serve with frames against an in-process client: no bondsim needed, so the
-# ThreadSanitizer tree (.ci/tsan) builds it with bondsim-visual alone.
+# serve with frames against an in-process client: no bondsim needed, so a
+# ThreadSanitizer tree can build it with bondsim-visual alone.
 add_executable(test_serve_frames test_serve_frames.cpp)
 target_link_libraries(test_serve_frames PRIVATE bondsim_ipc bondsim_plot bondsim_test_support GTest::gtest_main)
 target_compile_definitions(test_serve_frames PRIVATE BONDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,8 +1,9 @@
 // `bondsim-visual serve --frames` fed by an in-process client (ipc::Client): the
 // threads of a live co-simulation at work together, the server's listener answering,
 // the render thread drawing, the PNG encoder threads writing.  In the normal build it
-// checks the frames; in the ThreadSanitizer build (.ci/tsan) both this process and the
-// server are instrumented, and a data race makes the server exit non-zero.
+// checks the frames; in a ThreadSanitizer tree (.ci/build tsan test_serve_frames
+// bondsim-visual) both this process and the server are instrumented, and a data race
+// makes the server exit non-zero.
 
 #include <gtest/gtest.h>
 
