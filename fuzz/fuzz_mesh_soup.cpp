@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <algorithm>
 #include <array>
 #include <map>
 #include <string>
@@ -26,6 +27,8 @@
 #include "geometry/topology/mesh_topology.h"
 
 namespace {
+
+constexpr std::size_t kMaxTriangles = 400;
 
 [[noreturn]] void fail(const std::string& what) {
   std::fprintf(stderr, "fuzz_mesh_soup: %s\n", what.c_str());
@@ -65,8 +68,9 @@ bondsim::geometry::TriangleSoup soup_of(const std::uint8_t* data, std::size_t si
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  if (size > 84 + 50 * 2000) return 0;
-  const bondsim::geometry::TriangleSoup soup = soup_of(data, size);
+  // At most kMaxTriangles records are read (a longer input is cut there): the big
+  // parts among the seeds would otherwise make each execution a hundred times slower.
+  const bondsim::geometry::TriangleSoup soup = soup_of(data, std::min(size, std::size_t{84 + 50 * kMaxTriangles}));
   try {
     const auto shells = bondsim::geometry::closed_shells(soup);
     std::size_t covered = 0;
