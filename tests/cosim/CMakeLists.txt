@@ -32,6 +32,7 @@ cosim_process_test(test_cosim_faults)
 cosim_process_test(test_cosim_contacts)
 cosim_process_test(test_cosim_contact_dynamics)
 cosim_process_test(test_cosim_serve_stop)
+target_link_libraries(test_cosim_serve_stop PRIVATE bondsim_ipc)
 # Two network namespaces joined by a veth pair (root only; skipped with the reason
 # elsewhere).
 cosim_process_test(test_cosim_netns)

@@ -9,6 +9,8 @@
 
 #include <csignal>
 
+#include "ipc/protocol/error.h"
+#include "ipc/session/client.h"
 #include "tests/cosim/cosim_support.h"
 
 namespace ct = bondsim::cosim_test;
@@ -19,8 +21,11 @@ namespace {
 const std::string kIrbModel = ct::project_path("models/abb_irb1600");
 const std::string kIrbScript = ct::project_path("scripts/abb_irb1600_12.scn");
 
-// The FIFO directory serve names in "waiting for a client on pipe 'NAME' (DIR)".
-std::string fifo_dir_of(const std::string& err) {
+// The FIFO directory serve names in "waiting for a client on pipe 'NAME' (DIR)", a line
+// its listener thread prints, possibly after the "ready" line: waited for.
+std::string fifo_dir_of(ct::Process& serve) {
+  if (!serve.wait_for_output("waiting for a client on pipe '", milliseconds(30000), true)) return "";
+  const std::string err = serve.err();
   const auto at = err.find("waiting for a client on pipe '");
   if (at == std::string::npos) return "";
   const auto open = err.find(" (", at);
@@ -50,7 +55,7 @@ TEST(ServeStop, SigtermMidRunSaysByeAndExitsOne) {
   ct::TempDir d;
   const std::string pipe = ct::unique_pipe("stop");
   auto serve = ct::start_serve(d, "serve", {kIrbScript, "--pipe", pipe});
-  const std::string dir = fifo_dir_of(serve->err());
+  const std::string dir = fifo_dir_of(*serve);
   ASSERT_FALSE(dir.empty()) << serve->err();
   auto run = ct::start_bondsim(d, "run", {"run", kIrbModel, "--t-end", "250", "--visual", pipe, "--visual-timeout",
                                           "60", "--out", d / "r.csv"});
@@ -70,7 +75,7 @@ TEST(ServeStop, SighupToAnIdlePersistentServerAfterAGoodSessionExitsZero) {
   ct::TempDir d;
   const std::string pipe = ct::unique_pipe("hup");
   auto serve = ct::start_serve(d, "serve", {kIrbScript, "--pipe", pipe, "--persist"});
-  const std::string dir = fifo_dir_of(serve->err());
+  const std::string dir = fifo_dir_of(*serve);
   auto run = ct::start_bondsim(d, "run", {"run", kIrbModel, "--t-end", "0.05", "--visual", pipe, "--out", d / "r.csv"});
   EXPECT_EQ(run->exit_code(), 0) << run->err();
   ASSERT_TRUE(serve->wait_for_output("waiting for the next client", milliseconds(30000), true)) << serve->err();
@@ -84,7 +89,7 @@ TEST(ServeStop, SigintBeforeAnyClientExitsOne) {
   ct::TempDir d;
   const std::string pipe = ct::unique_pipe("int");
   auto serve = ct::start_serve(d, "serve", {kIrbScript, "--pipe", pipe});
-  const std::string dir = fifo_dir_of(serve->err());
+  const std::string dir = fifo_dir_of(*serve);
   serve->kill(SIGINT);
   EXPECT_EQ(exited_with(*serve), 1) << serve->err();
   EXPECT_NE(serve->err().find("stopped before any client connected to pipe"), std::string::npos) << serve->err();
@@ -111,4 +116,32 @@ TEST(ServeStop, AWrongTokenDoesNotEndAServerWithoutPersist) {
   EXPECT_EQ(exited_with(*serve), 0) << serve->err();
   EXPECT_NE(serve->err().find("rejected the client"), std::string::npos) << serve->err();
   EXPECT_NE(serve->err().find("session 1 ended (bye)"), std::string::npos) << serve->err();
+}
+
+// docs/protocol.md 3.1: a REJECT names the server by its WELCOME software string (the
+// example there is this one), and the refused client does not end the server.
+TEST(ServeStop, ARejectionNamesTheServerByItsSoftwareString) {
+  ct::TempDir d;
+  const std::string pipe = ct::unique_pipe("reject");
+  auto serve = ct::start_serve(d, "serve", {kIrbScript, "--pipe", pipe});
+  bondsim::ipc::ClientOptions o;
+  for (int i = 1; i <= 6; ++i) o.signals.push_back({"q" + std::to_string(i) + "_rad", "rad"});
+  o.signals[1] = {"q2_deg", "deg"};
+  try {
+    bondsim::ipc::Client::connect(bondsim::ipc::parse_endpoint(pipe), o);
+    ADD_FAILURE() << "accepted a joint in deg";
+  } catch (const bondsim::ipc::Error& e) {
+    EXPECT_EQ(e.kind(), bondsim::ipc::Error::Kind::Rejected);
+    EXPECT_NE(std::string(e.what()).find("signal 2 'q2_deg' is in 'deg', expected 'rad' (joint 2 of "
+                                         "'bondsim-visual (abb_irb1600_12.scn, ABB_IRB1600_12)')"),
+              std::string::npos)
+        << e.what();
+  }
+  o.signals[1] = {"q2_rad", "rad"};
+  {
+    bondsim::ipc::Client c = bondsim::ipc::Client::connect(bondsim::ipc::parse_endpoint(pipe), o);
+    c.exchange(1, 0.0, std::vector<double>(6, 0.0));
+    c.bye();
+  }
+  EXPECT_EQ(exited_with(*serve), 0) << serve->err();
 }

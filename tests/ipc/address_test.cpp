@@ -75,5 +75,20 @@ TEST(Address, DefaultFifoDirFollowsXdgRuntimeDir) {
   if (old) ::setenv("XDG_RUNTIME_DIR", saved.c_str(), 1);
 }
 
+// docs/protocol.md 1.1 and docs/cosimulation.md: without $XDG_RUNTIME_DIR the directory
+// is ${TMPDIR:-/tmp}/bondsim-UID.
+TEST(Address, DefaultFifoDirHonoursTmpdir) {
+  const char* old_xdg = std::getenv("XDG_RUNTIME_DIR");
+  const char* old_tmp = std::getenv("TMPDIR");
+  const std::string saved_xdg = old_xdg ? old_xdg : "", saved_tmp = old_tmp ? old_tmp : "";
+  ::unsetenv("XDG_RUNTIME_DIR");
+  ::setenv("TMPDIR", "/var/tmp", 1);
+  EXPECT_EQ(default_fifo_dir(), "/var/tmp/bondsim-" + std::to_string(::geteuid()));
+  ::unsetenv("TMPDIR");
+  EXPECT_EQ(default_fifo_dir(), "/tmp/bondsim-" + std::to_string(::geteuid()));
+  if (old_xdg) ::setenv("XDG_RUNTIME_DIR", saved_xdg.c_str(), 1);
+  if (old_tmp) ::setenv("TMPDIR", saved_tmp.c_str(), 1);
+}
+
 }  // namespace
 }  // namespace bondsim::ipc

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "ipc/fifo/fifo_connect.h"
+#include "ipc/protocol/encode.h"
 #include "ipc/protocol/error.h"
 #include "ipc/tcp/tcp_connect.h"
 #include "ipc/transport/connection.h"
@@ -210,6 +211,74 @@ TEST_P(Promises, RefusedHandshakesDoNotEndAServerWithoutPersist) {
   ASSERT_TRUE(end.has_value());
   EXPECT_EQ(end->end, SessionEnd::Bye) << end->message;
   EXPECT_FALSE(refused.wait(expected_refusals + 1, 0ms).has_value());
+}
+
+// protocol.md 3.2: end of stream inside a header has its own text.
+TEST_P(Promises, EndOfStreamInAHeaderIsReportedAsSuch) {
+  Refusals refused;
+  ServerOptions o = server_options();
+  o.on_refused = refused.callback();
+  auto server = local_server(o);
+  server->start(fake_handler());
+  {
+    auto c = raw_connect(*server);
+    const std::vector<std::uint8_t> half = encode(Hello{{}, {}, "", "raw test client"});
+    c->send_bytes(std::span(half).first(12), deadline_after(5s));
+  }  // closed: end of stream after 12 bytes
+  const auto r = refused.wait(1);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_EQ(r->end, SessionEnd::PeerLost) << r->message;
+  EXPECT_NE(r->message.find("byte 0: error: end of stream after 12 of the 28 header bytes, expected the rest of "
+                            "the frame (the peer died or closed mid-frame)"),
+            std::string::npos)
+      << r->message;
+}
+
+// protocol.md 1.2: a second TCP client during a session is not answered until the
+// session ends; a persistent server then serves it.
+TEST_P(Promises, ASecondTcpClientWaitsUnansweredUntilTheSessionEnds) {
+  if (!tcp()) GTEST_SKIP() << "over pipes a second client fails at once (FifoSetup.OneClientAtATime)";
+  ServerOptions o = server_options();
+  o.persist = true;
+  auto server = local_server(o);
+  server->start(fake_handler());
+  Client first = Client::connect(endpoint_of(*server), client_options());
+  EXPECT_EQ(first.exchange(1, 0.001, fake_joints(1, 6)).seq, 1u);
+  auto second = raw_connect(*server);  // the kernel accepts it (the listen backlog)
+  std::vector<Signal> sig;
+  for (int i = 1; i <= 6; ++i) sig.push_back({"q" + std::to_string(i) + "_rad", "rad"});
+  second->send(Hello{sig, {"Point1"}, "", "second client"}, deadline_after(5s));
+  try {
+    second->receive(deadline_after(300ms));
+    ADD_FAILURE() << "the second client was answered during the first one's session";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), Error::Kind::Timeout) << e.what();
+  }
+  EXPECT_EQ(first.exchange(2, 0.002, fake_joints(2, 6)).seq, 2u) << "the first client is undisturbed";
+  first.bye();
+  const Message m = next(*second);  // its HELLO is read now
+  EXPECT_TRUE(std::holds_alternative<Welcome>(m)) << type_name(type_of(m));
+}
+
+// protocol.md 3.2: a handshake timeout closes the connection without a REJECT.
+TEST_P(Promises, NoRejectOnAHandshakeTimeout) {
+  if (!tcp()) GTEST_SKIP() << "over pipes a writer that never writes is invisible (no handshake to time out)";
+  Refusals refused;
+  ServerOptions o = server_options();
+  o.handshake_timeout = 200ms;
+  o.on_refused = refused.callback();
+  auto server = local_server(o);
+  server->start(fake_handler());
+  auto c = raw_connect(*server);
+  try {
+    const Message m = next(*c);
+    ADD_FAILURE() << "got " << type_name(type_of(m)) << " after the handshake timeout";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), Error::Kind::PeerLost) << e.what();
+  }
+  const auto r = refused.wait(1);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_EQ(r->end, SessionEnd::TimedOut) << r->message;
 }
 
 INSTANTIATE_TEST_SUITE_P(Transports, Promises, ::testing::Values(false, true), transport_name);
