@@ -59,7 +59,12 @@ class Reactor {
         io_.run_one();
       } else {
         const auto now = Clock::now();
-        if (now >= deadline) return Wait::TimedOut;
+        if (now >= deadline) {
+          // One look at what is ready before giving up: a completion that arrived while
+          // this thread was not running (a loaded machine) is not hidden by the deadline.
+          io_.poll();
+          return done() ? Wait::Done : Wait::TimedOut;
+        }
         io_.run_one_for(deadline - now);
       }
     }

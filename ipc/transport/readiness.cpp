@@ -1,6 +1,8 @@
 #include "ipc/transport/readiness.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <ctime>
 #include <stdexcept>
 
@@ -17,8 +19,10 @@ Ready wait_ready(std::span<pollfd> fds, Deadline deadline, int stop_fd) {
     timespec ts{};
     timespec* timeout = nullptr;
     if (deadline != kNoDeadline) {
-      const auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - Clock::now()).count();
-      if (left <= 0) return Ready::TimedOut;
+      // A deadline already past still gets one look (a zero timeout): what arrived while
+      // this thread was not running (a loaded machine) is not hidden by the deadline.
+      const auto left = std::max<std::int64_t>(
+          0, std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - Clock::now()).count());
       ts.tv_sec = static_cast<time_t>(left / 1'000'000'000);
       ts.tv_nsec = static_cast<long>(left % 1'000'000'000);
       timeout = &ts;
