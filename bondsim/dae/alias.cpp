@@ -143,7 +143,9 @@ AliasResult eliminate_aliases(const System& sys, ExprPool& pool) {
     return (differentiated[v] ? 2 : 0) + (res.vars[v].start_fixed ? 1 : 0);
   };
   auto warn_start = [&](std::uint32_t lost, const std::string& why) {
-    res.warnings.push_back("initial value " + res.vars[lost].name + " = " +
+    const Variable& v = res.vars[lost];
+    res.warnings.push_back(location_prefix(v.start_where.file.empty() ? v.where : v.start_where) +
+                           "initial value " + res.vars[lost].name + " = " +
                            number(res.vars[lost].start) + " is not kept: " + why);
   };
 
@@ -189,6 +191,8 @@ AliasResult eliminate_aliases(const System& sys, ExprPool& pool) {
       if (!res.vars[kept].start_fixed) {
         res.vars[kept].start = implied;
         res.vars[kept].start_fixed = true;
+        res.vars[kept].start_where =
+            res.vars[gone].start_where.file.empty() ? res.vars[gone].where : res.vars[gone].start_where;
       } else if (implied != res.vars[kept].start) {
         warn_start(gone, "it is an alias of " + res.vars[kept].name + " = " +
                              number(res.vars[kept].start));

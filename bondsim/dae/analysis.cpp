@@ -39,6 +39,10 @@ IndexOneDae analyse(const System& sys) {
   const Slots slots = assign_slots(problem, red, out);
   emit_equations(problem, red, slots, out);
   map_outputs(sys, ex, red, slots, leaves_of, out);
+  // Valid, but almost certainly not what was meant (a model whose body is still to come,
+  // or a misspelt import): say so instead of running silently.
+  if (sys.eqs.empty() && sys.outputs.empty())
+    out.warnings.push_back("model " + sys.name + " is empty: no equations and no outputs (a run writes only t_s)");
   return out;
 }
 

@@ -35,6 +35,7 @@ struct DaeUnknown {
   double start = 0.0;
   bool start_fixed = false;
   SourceLoc where;
+  SourceLoc start_where;   // Variable::start_where
 };
 
 struct DaeEquation {

@@ -50,6 +50,7 @@ Slots assign_slots(const ReductionProblem& problem, const IndexReduction& red, I
     u.start = v.start;
     u.start_fixed = v.start_fixed;
     u.where = v.where;
+    u.start_where = v.start_where;
     s.slot_of[c].push_back(static_cast<std::uint32_t>(out.unknowns.size()));
     out.unknowns.push_back(u);
   }

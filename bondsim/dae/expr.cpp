@@ -1,5 +1,6 @@
 #include "bondsim/dae/expr.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -218,10 +219,10 @@ double evaluate(const ExprPool& pool, ExprId id, double t, const double* y, cons
 std::string ExprPool::to_string(ExprId id, const LeafNamer& leaf_name) const {
   const Node& n = node(id);
   switch (n.op) {
-    case Op::Const: {
+    case Op::Const: {  // the shortest text that reads back to the same double
       char buf[32];
-      std::snprintf(buf, sizeof buf, "%.17g", n.value);
-      return buf;
+      const auto r = std::to_chars(buf, buf + sizeof buf, n.value);
+      return std::string(buf, r.ptr);
     }
     case Op::Time: return "t";
     case Op::Var: case Op::Der: case Op::Input: return leaf_name(n.op, n.a);

@@ -25,6 +25,8 @@ struct Variable {
   double start = 0.0;         // initial value (a guess unless start_fixed)
   bool start_fixed = false;   // the model gave this initial value: initialisation keeps it
   SourceLoc where;
+  SourceLoc start_where;      // where that initial value was written (f0 = ..., q0 = ...),
+                              // for warnings about it; empty: `where`
 };
 
 struct Equation {

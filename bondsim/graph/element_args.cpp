@@ -32,6 +32,7 @@ void Elaborator::apply_arg_dims(int node, const std::string& name, const Value& 
   const ElemArg& a = n.args.at(name);
   const std::string what = arg_role(n.kind, name) + " of " + kind_name(n.kind) + " element " + n.path;
   if (v.is_string) throw SourceError(a.loc, "found a string as " + what + ", expected a number, vector or matrix");
+  require_finite(sys_.pool, v, what, lang::first_loc(*a.expr));
   const std::string why = what + " is " + shape_text(v);
   if (name == "m" || name == "r") {  // TF, GY, MTF, MGY
     if (v.is_scalar()) unify(n.slot_class[0], n.slot_class[1], a.loc, "p1 and p2 of " + n.path);

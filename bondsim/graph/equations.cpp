@@ -107,6 +107,7 @@ void Elaborator::element_equations(RawNode& n) {
                                           "), expected one initial value per bond");
             var.start = start;
             var.start_fixed = true;
+            var.start_where = n.args.at(by_p ? "p0" : "f0").loc;
           }
         }
         return;

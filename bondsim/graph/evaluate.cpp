@@ -110,6 +110,14 @@ Ref Elaborator::lookup(Instance& scope, const std::string& name, const SourceLoc
       r.value = Value::scalar(sys_.pool.constant(std::numbers::pi));
       return r;
     }
+    // Parameters are bound in the order they are written: name one written further down.
+    if (scope.def)
+      for (const Stmt& s : scope.def->body)
+        if (s.kind == lang::StmtKind::Parameter && s.name == name)
+          throw SourceError(loc, "found parameter '" + name + "' before its definition at " +
+                                    format_line_column(s.name_loc) +
+                                    ", expected parameters to be defined before they are used",
+                            {"defined at " + format_location(s.name_loc)});
     throw SourceError(loc, "found unknown name '" + name + "', expected a parameter, signal, variable, "
                           "element, port or sub-component of " + scope_name(scope));
   }
@@ -346,6 +354,7 @@ Value Elaborator::integral(const Expr& call, Instance& scope) {
   const Value u = eval(*call.args[0], scope);
   alg_.require_numeric(u, "the rate of integral()", call.args[0]->loc);
   const Value x0 = eval_const(*call.args[1], scope, "the initial value of integral()");
+  require_finite(sys_.pool, x0, "the initial value of integral()", lang::first_loc(*call.args[1]));
   if (!x0.is_scalar() && !x0.same_shape(u))
     throw SourceError(lang::first_loc(*call.args[1]), "found " + shape_text(x0) + " as the initial value of integral() of " +
                                             shape_text(u) + ", expected the same shape or a scalar");

@@ -1,5 +1,6 @@
 // Stage 1 of elaboration: component instances, parameters, and the declarations of
 // their bodies (elements, junctions, ports, signals, variables).
+#include <charconv>
 #include <cstdio>
 
 #include "diagnostics/source_error.h"
@@ -75,10 +76,11 @@ std::string join(const std::vector<std::string>& v) {
   return s;
 }
 
+// The shortest text that reads back to the same double (0.1, not 0.10000000000000001).
 std::string number_text(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 std::string value_text(const ExprPool& pool, const Value& v) {
@@ -209,15 +211,30 @@ void Elaborator::bind_arguments(Instance& inst, const Stmt* decl) {
     if (s.kind != StmtKind::Parameter) continue;
     const std::string key = inst.sub(s.name);
     Value v;
-    if (auto it = given.find(s.name); it != given.end())
+    if (auto it = given.find(s.name); it != given.end()) {
       v = eval_const(*it->second->value, *inst.parent, "parameter " + key);
-    else
+      require_finite(sys_.pool, v, "parameter " + key, lang::first_loc(*it->second->value));
+    } else {
       v = eval_const(*s.value, inst, "parameter " + key);
+      require_finite(sys_.pool, v, "parameter " + key, lang::first_loc(*s.value));
+    }
     if (auto o = opts_.parameter_overrides.find(key); o != opts_.parameter_overrides.end()) {
       if (!v.is_scalar())
         throw SourceError(s.name_loc, "found --set " + key + "=" + number_text(o->second) + " for parameter " + key +
                                          ", which is " + shape_text(v) + ", expected --set only for scalar parameters");
       v = Value::scalar(sys_.pool.constant(o->second));
+      used_overrides_.insert(key);
+    }
+    if (auto o = opts_.parameter_expressions.find(key); o != opts_.parameter_expressions.end()) {
+      // Diagnostics point into the option's value: "--set k:1:3: error: found ...".
+      const lang::ExprPtr e = lang::parse_expression(o->second, "--set " + key);
+      const Value x = eval_const(*e, inst, "--set " + key);
+      require_finite(sys_.pool, x, "--set " + key, lang::first_loc(*e));
+      if (!x.same_shape(v))
+        throw SourceError(lang::first_loc(*e), "found --set " + key + "=" + o->second + ", which is " +
+                                                   shape_text(x) + ", expected " + shape_text(v) +
+                                                   " like parameter " + key);
+      v = x;
       used_overrides_.insert(key);
     }
     sys_.parameters.push_back(key + " = " + value_text(sys_.pool, v));
@@ -459,6 +476,7 @@ void Elaborator::declare_variable(Instance& inst, const Stmt& s) {
       throw SourceError(lang::first_loc(*s.value), "found " + shape_text(v) + " as the initial value of " + path +
                                          ", expected " + shape_text(rows, cols) + " (or a scalar)");
     }
+    require_finite(sys_.pool, v, "the initial value of " + path, lang::first_loc(*s.value));
     start = constant_values(sys_.pool, v);
   }
   const auto ids = new_vars(path, rows, cols, s.unit, start, s.kind == StmtKind::State, s.name_loc);

@@ -11,7 +11,10 @@ namespace detail {
 LoadedModel Elaborator::run() {
   instantiate(*prog_.model, nullptr, nullptr, "");
   sys_.name = prog_.model->name;
-  for (const auto& [key, value] : opts_.parameter_overrides) {
+  std::vector<std::string> set_keys;
+  for (const auto& [key, value] : opts_.parameter_overrides) set_keys.push_back(key);
+  for (const auto& [key, text] : opts_.parameter_expressions) set_keys.push_back(key);
+  for (const auto& key : set_keys) {
     if (used_overrides_.count(key)) continue;
     std::string known;
     for (const auto& line : sys_.parameters) known += (known.empty() ? "" : ", ") + line.substr(0, line.find(" = "));

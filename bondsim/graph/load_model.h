@@ -14,6 +14,9 @@ namespace bondsim::graph {
 struct LoadOptions {
   std::vector<std::filesystem::path> library_path;    // extra folders for `import` (--lib)
   std::map<std::string, double> parameter_overrides;  // "--set path=value" from the CLI
+  // "--set path=EXPR" whose value is not a number: evaluated where the parameter is
+  // declared (so it may name the parameters declared before it, e.g. --set k=4*m).
+  std::map<std::string, std::string> parameter_expressions;
 };
 
 struct LoadedModel {

@@ -110,6 +110,8 @@ Value Elaborator::state_of(int node) {
     const Domain* d = domain_of(n.slot_domain[0]);
     const std::string unit = d ? (is_c ? d->displacement : d->momentum) : "";
     const auto ids = new_vars(n.path + (is_c ? ".q" : ".p"), dim, 1, unit, start, fixed, n.loc);
+    if (fixed)
+      for (auto i : ids) sys_.vars[i].start_where = n.args.at(init).loc;
     n.state = static_cast<int>(ids[0]);
   }
   Value v = Value::matrix(dim, 1, {});

@@ -1,5 +1,6 @@
 #include "bondsim/graph/value.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "diagnostics/source_error.h"
@@ -34,6 +35,22 @@ std::vector<double> constant_values(const ExprPool& pool, const Value& v) {
     out.push_back(pool.node(id).value);
   }
   return out;
+}
+
+void require_finite(const ExprPool& pool, const Value& v, const std::string& what, const SourceLoc& loc) {
+  if (v.is_string) return;
+  for (std::size_t i = 0; i < v.e.size(); ++i) {
+    if (!pool.is_const(v.e[i])) continue;
+    const double x = pool.node(v.e[i]).value;
+    if (std::isfinite(x)) continue;
+    std::string entry;
+    if (v.size() > 1)
+      entry = v.cols == 1 ? "[" + std::to_string(i + 1) + "]"
+                          : "[" + std::to_string(i / static_cast<std::size_t>(v.cols) + 1) + "," +
+                                std::to_string(i % static_cast<std::size_t>(v.cols) + 1) + "]";
+    const char* text = std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf");
+    throw SourceError(loc, "found " + what + entry + " = " + text + ", expected a finite number");
+  }
 }
 
 void Algebra::require_numeric(const Value& v, const std::string& what, const SourceLoc& loc) const {

@@ -43,6 +43,10 @@ std::string shape_text(int rows, int cols);
 bool is_constant(const ExprPool& pool, const Value& v);
 // Values of a constant numeric Value (row-major); throws std::logic_error if not constant.
 std::vector<double> constant_values(const ExprPool& pool, const Value& v);
+// A SourceError at `loc` if a constant entry of v is inf or NaN (1/0, log(0), ...): such a
+// parameter or start value only fails later, far from where it was written.  `what`
+// names the value ("parameter k"); entries that are not constants are left alone.
+void require_finite(const ExprPool& pool, const Value& v, const std::string& what, const SourceLoc& loc);
 
 // Algebra on values.  Shape errors throw SourceError at `loc`.
 class Algebra {

@@ -87,6 +87,7 @@ class Lexer {
       } else {
         lex_punct(t);
       }
+      t.end = here();
       out.push_back(std::move(t));
     }
   }

@@ -97,7 +97,18 @@ class Parser {
     if (!at(Tok::Ident)) fail(peek(), what);
     return next();
   }
-  void semicolon() { expect(Tok::Semicolon, "';'"); }
+  // A missing ';' is reported right after the token it should follow, on that token's
+  // line, not at whatever comes next (often a line or more further down).
+  void semicolon() {
+    if (at(Tok::Semicolon)) {
+      next();
+      return;
+    }
+    const Token& prev = toks_[pos_ > 0 ? pos_ - 1 : 0];
+    throw SourceError(pos_ > 0 ? prev.end : peek().loc,
+                      "found " + describe(peek()) + ", expected ';'" +
+                          (pos_ > 0 ? " after " + describe(prev) : std::string()));
+  }
 
   // --- files and components -----------------------------------------------------------
   Import import_stmt() {

@@ -32,6 +32,7 @@ struct Token {
   std::string text;       // identifier, the literal's spelling, or the string's value
   double number = 0.0;
   SourceLoc loc;
+  SourceLoc end;          // just past its last character (where a missing ';' belongs)
 };
 
 // How a token is shown in "found X" diagnostics.

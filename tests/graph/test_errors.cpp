@@ -120,6 +120,32 @@ model m {
     {"ParameterNotConstant", R"(model m {
   parameter k = 2 * t;
 })", 2, 21, "found the time t in parameter k, expected a constant expression"},
+    {"ParameterDefinedLater", R"(model m {
+  parameter c = 2 * k;
+  parameter k = 3;
+})", 2, 21, "found parameter 'k' before its definition at 3:13, expected parameters to be defined before they are used"},
+    {"ParameterInfinite", R"(model m {
+  parameter k = 1/0;
+})", 2, 17, "found parameter k = inf, expected a finite number"},
+    {"ParameterNaNEntry", R"(model m {
+  parameter v = [1, 0/0, 3];
+})", 2, 17, "found parameter v[2] = nan, expected a finite number"},
+    {"ComponentArgumentInfinite", R"(component Load { parameter r = 1; port p; R x (r); bond p -> x; }
+model m { Se s (e = 1); Load l (r = -1/0); bond s -> l; })", 2, 37, "found parameter l.r = -inf, expected a finite number"},
+    {"StateStartInfinite", R"(model m {
+  state x = log(0);
+  equation der(x) = -x;
+})", 2, 13, "found the initial value of x = -inf, expected a finite number"},
+    {"ElementStartInfinite", R"(model m {
+  Se s (e = 1);
+  C spring (k = 2, q0 = 1/0);
+  bond s -> spring;
+})", 3, 25, "found the initial displacement q0 of C element spring = inf, expected a finite number"},
+    {"ElementParameterNaN", R"(model m {
+  Se s (e = 1);
+  R r (R = sqrt(-1));
+  bond s -> r;
+})", 3, 12, "found parameter R of R element r = nan, expected a finite number"},
     {"TFModulusNotConstant", R"(model m {
   Sf s (f = 1);
   TF gear (m = sin(t));

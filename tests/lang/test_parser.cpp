@@ -175,7 +175,10 @@ void expect_syntax_error(const std::string& text, int line, int col, const std::
 }
 
 TEST(Parser, SyntaxErrorsWithLineAndColumn) {
-  expect_syntax_error("model m {\n  R r (R = 1)\n}", 3, 1, "'}'", "';'");
+  // A missing ';' is reported just after the token it should follow.
+  expect_syntax_error("model m {\n  R r (R = 1)\n}", 2, 14, "'}'", "';' after ')'");
+  expect_syntax_error("model m {\n  parameter k = 2\n\n  parameter c = 3;\n}", 2, 18, "'parameter'",
+                      "';' after number 2");
   expect_syntax_error("model m { bond a b; }", 1, 18, "'b'", "'->' or '<-'");
   expect_syntax_error("model m { bond a -> ; }", 1, 21, "';'", "a bond end");
   expect_syntax_error("thing x;", 1, 1, "'thing'", "'import', 'component' or 'model'");
