@@ -21,7 +21,7 @@ struct PlotArgs {
   int width = 1200, panel_height = 450;
 };
 
-int plot_command(const PlotArgs& a) {
+int plot_csv(const PlotArgs& a) {
   const plot::CsvTable table = plot::read_csv(a.csv);
   if (table.dropped_incomplete_row)
     std::cerr << "bondsim: warning: " << a.csv << ": last row incomplete (run stopped?), not plotted\n";
@@ -32,6 +32,18 @@ int plot_command(const PlotArgs& a) {
   plot::write_png(spec, out, {a.width, a.panel_height});
   std::cerr << "bondsim: wrote " << out.string() << "\n";
   return 0;
+}
+
+int plot_command(const PlotArgs& a) {
+  try {
+    return plot_csv(a);
+  } catch (const std::runtime_error& e) {
+    // The CSV's messages are located already ("r.csv:1:1: error: no column ..."): print
+    // them as they are instead of under a second "bondsim: error:".
+    const std::string what = e.what();
+    std::cerr << (what.find(": error: ") == std::string::npos ? "bondsim: error: " : "") << what << "\n";
+    return 1;
+  }
 }
 
 }  // namespace

@@ -34,6 +34,7 @@ struct RunArgs {
   std::string error_test = "states";
   std::string newton_rate = "step";
   bool stop_at_outputs = false;
+  long max_steps = solve::SolverOptions{}.max_steps;
   CosimArgs cosim;
 };
 
@@ -51,6 +52,7 @@ int run_command(const RunArgs& a) {
   opt.suppress_algebraic = a.error_test == "states";
   opt.fresh_newton_rate = a.newton_rate == "step";
   opt.stop_at_outputs = a.stop_at_outputs;
+  opt.max_steps = a.max_steps;
 
   // Connected (and the visualizer started) before the CSV is created: a failure here
   // leaves an earlier results file as it was.
@@ -120,6 +122,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
   sub->add_flag("--stop-at-outputs", a->stop_at_outputs,
                "end an IDA step at every row, so rows satisfy the equations to the Newton "
                "tolerance (default: rows between steps are interpolated)");
+  sub->add_option("--max-steps", a->max_steps,
+                  "budget of IDA steps for the whole run; 0: no budget (default 10000000)")
+      ->check(CLI::NonNegativeNumber);
   add_cosim_options(*sub, a->cosim);
   sub->callback([a, &exit_code] { exit_code = run_command(*a); });
 }

@@ -21,7 +21,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; every usage error exits 2 (README: exit codes), not
+    // with CLI11's own code for its kind of error.
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
   } catch (const bondsim::SourceError& e) {
     std::cerr << e.what() << "\n";
     return 1;

@@ -1,6 +1,7 @@
 #include "bondsim/cli/run_settings.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -8,9 +9,11 @@ namespace bondsim::cli {
 
 namespace {
 double positive(const char* name, double v) {
-  if (!(v > 0.0) || !std::isfinite(v))
-    throw std::runtime_error(std::string(name) + ": " + std::to_string(v) +
-                             ", expected a positive number");
+  if (!(v > 0.0) || !std::isfinite(v)) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);  // -1e-12, not std::to_string's -0.000000
+    throw std::runtime_error(std::string(name) + ": " + text + ", expected a positive number");
+  }
   return v;
 }
 }  // namespace

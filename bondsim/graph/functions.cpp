@@ -73,8 +73,32 @@ const std::map<std::string, Op>& elementwise_functions() {
   return table;
 }
 
+// abs, sign, min and max of values that vary are written as if() of relations, so each
+// switch is an event the solver locates (a root of the relation) instead of a kink or
+// a jump inside IDA's steps: with sign(v) in a friction law IDA otherwise shrinks its
+// steps without end where v changes sign.  Of constants they fold to numbers.
+ExprId switching(ExprPool& P, Op op, ExprId a, ExprId b) {
+  if (P.is_const(a) && (dae::arity(op) == 1 || P.is_const(b)))
+    return dae::arity(op) == 1 ? P.unary(op, a) : P.binary(op, a, b);
+  switch (op) {
+    case Op::Abs: return P.select(P.binary(Op::Ge, a, P.zero()), a, P.neg(a));
+    case Op::Sign:
+      return P.select(P.binary(Op::Gt, a, P.zero()), P.one(),
+                      P.select(P.binary(Op::Lt, a, P.zero()), P.constant(-1.0), P.zero()));
+    case Op::Min: return P.select(P.binary(Op::Le, a, b), a, b);
+    case Op::Max: return P.select(P.binary(Op::Ge, a, b), a, b);
+    default: return P.binary(op, a, b);
+  }
+}
+
 Value elementwise(FunctionCall& c) {
-  return c.algebra().map(elementwise_functions().at(c.name()), c.arg(0), c.where());
+  const Op op = elementwise_functions().at(c.name());
+  if (op != Op::Abs && op != Op::Sign) return c.algebra().map(op, c.arg(0), c.where());
+  const Value a = c.arg(0);
+  c.algebra().require_numeric(a, std::string("argument of ") + dae::op_name(op), c.where());
+  Value r = Value::matrix(a.rows, a.cols, {});
+  for (ExprId x : a.e) r.e.push_back(switching(c.pool(), op, x, 0));
+  return r;
 }
 
 // atan2, min, max: of two scalars.
@@ -82,8 +106,8 @@ Value scalar_binary(FunctionCall& c) {
   const Value a = c.arg(0), b = c.arg(1);
   c.algebra().require_scalar(a, "the first argument of " + c.name(), c.loc(0));
   c.algebra().require_scalar(b, "the second argument of " + c.name(), c.loc(1));
-  const Op op = c.name() == "atan2" ? Op::Atan2 : c.name() == "min" ? Op::Min : Op::Max;
-  return Value::scalar(c.pool().binary(op, a.e[0], b.e[0]));
+  if (c.name() == "atan2") return Value::scalar(c.pool().binary(Op::Atan2, a.e[0], b.e[0]));
+  return Value::scalar(switching(c.pool(), c.name() == "min" ? Op::Min : Op::Max, a.e[0], b.e[0]));
 }
 
 Value conditional(FunctionCall& c) {

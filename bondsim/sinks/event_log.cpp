@@ -7,16 +7,23 @@ namespace bondsim::sinks {
 
 EventLog::EventLog(const std::string& path) : out_(path) {
   if (!out_) throw std::runtime_error("cannot create events file " + path);
-  out_ << "t_s,event\n";
+  out_ << "t_s,location,relation,direction\n";
 }
 
-void EventLog::event(double t, const std::string& what) {
+namespace {
+// A field that may hold commas (a relation, a path): quoted, quotes doubled (RFC 4180).
+std::string quoted(const std::string& text) {
+  std::string q = "\"";
+  for (char c : text) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+}  // namespace
+
+void EventLog::relation_event(const solve::RelationEvent& e) {
   char b[32];
-  std::snprintf(b, sizeof b, "%.17g", t);
-  // The relation's text may hold commas: quoted, with quotes doubled (RFC 4180).
-  std::string quoted = "\"";
-  for (char c : what) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  out_ << b << ',' << quoted << "\"\n";
+  std::snprintf(b, sizeof b, "%.17g", e.t);
+  out_ << b << ',' << quoted(e.where) << ',' << quoted(e.relation) << ','
+       << (e.became_true ? "became true" : "became false") << '\n';
 }
 
 void EventLog::end(solve::RunEnd, double) { out_.flush(); }

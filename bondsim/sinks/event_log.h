@@ -1,7 +1,8 @@
 #pragma once
 // The run's events (relation crossings found by root finding) as a CSV file: one row
-// per event, `t_s,event`, with t to full double precision and the relation's text
-// (source location, relation, "became true" or "became false").  `bondsim run --events`.
+// per event, `t_s,location,relation,direction`: t to full double precision, where the
+// model wrote the relation (FILE:LINE:COL), its text, and "became true" or "became
+// false".  `bondsim run --events`.
 
 #include <fstream>
 #include <string>
@@ -17,7 +18,7 @@ class EventLog : public solve::Observer {
 
   bool needs_state() const override { return false; }
   void sample(const solve::Sample&) override {}
-  void event(double t, const std::string& what) override;
+  void relation_event(const solve::RelationEvent& e) override;
   void end(solve::RunEnd, double) override;
 
  private:

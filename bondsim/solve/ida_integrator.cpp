@@ -8,6 +8,7 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 #include <sunnonlinsol/sunnonlinsol_newton.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -252,9 +253,41 @@ int IdaIntegrator::residual(double t, const double* y, const double* yp, double*
   bool finite = true;
   for (std::size_t i = 0; i < residual_workspace_.roots(); ++i) {
     r[i] = residual_workspace_.root(i);
-    finite = finite && std::isfinite(r[i]);
+    if (!std::isfinite(r[i]) && finite) {
+      finite = false;
+      if (!nonfinite_.seen) nonfinite_ = {true, i, t, r[i]};
+    }
   }
   return finite ? 0 : 1;  // 1: recoverable, IDA retries with a smaller step
+}
+
+double IdaIntegrator::last_step() const {
+  double h = 0.0;
+  IDAGetLastStep(mem_.get(), &h);
+  return h;
+}
+
+std::vector<std::size_t> IdaIntegrator::largest_errors(std::size_t count) {
+  const std::size_t n = model_.size();
+  std::vector<std::size_t> order;
+  if (!initialised_ || n == 0) return order;
+  VectorHandle ele(N_VClone(y_.get())), ewt(N_VClone(y_.get()));
+  if (!ele || !ewt || IDAGetEstLocalErrors(mem_.get(), ele.get()) < 0 ||
+      IDAGetErrWeights(mem_.get(), ewt.get()) < 0)
+    return order;
+  const double* e = N_VGetArrayPointer(ele.get());
+  const double* w = N_VGetArrayPointer(ewt.get());
+  std::vector<double> share(n);
+  // With the algebraic unknowns out of the error test, their estimates decide nothing.
+  const double* id = N_VGetArrayPointer(id_.get());
+  for (std::size_t i = 0; i < n; ++i)
+    share[i] = options_.suppress_algebraic && id[i] == 0.0 ? 0.0 : std::fabs(e[i] * w[i]);
+  for (std::size_t i = 0; i < n; ++i) order.push_back(i);
+  const std::size_t k = std::min(count, n);
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k), order.end(),
+                    [&](std::size_t a, std::size_t b) { return share[a] > share[b]; });
+  order.resize(k);
+  return order;
 }
 
 int IdaIntegrator::jacobian(double t, double cj, const double* y, const double* yp, SUNMatrix J) {
@@ -293,6 +326,7 @@ int IdaIntegrator::root_functions(double t, const double* y, const double* yp, d
 void IdaIntegrator::error(int code, const char* function, const char* message) {
   if (code >= 0) return;  // warnings: the run loop reports what matters
   last_error_ = std::string(function) + ": " + message;
+  while (!last_error_.empty() && last_error_.back() == ' ') last_error_.pop_back();
 }
 
 }  // namespace bondsim::solve

@@ -49,6 +49,22 @@ class IdaIntegrator {
   std::vector<int> roots_found();
 
   void add_counters(RunStats& stats);  // counters since the last restart, then rebaseline
+  // The size of the last step taken.
+  double last_step() const;
+  // Unknowns ordered by their share of the last step's local error estimate (weighted
+  // as IDA's error test weighs them), the largest first, at most `count` of them.
+  std::vector<std::size_t> largest_errors(std::size_t count);
+
+  // The first residual entry that came out inf or NaN since clear_nonfinite(), and at
+  // which time: IDA treats such an evaluation as recoverable (it retries with a smaller
+  // step), so when it finally fails this says why.
+  struct NonFinite {
+    bool seen = false;
+    std::size_t equation = 0;
+    double t = 0.0, value = 0.0;
+  };
+  const NonFinite& nonfinite() const { return nonfinite_; }
+  void clear_nonfinite() { nonfinite_ = {}; }
   const std::string& last_error() const { return last_error_; }
   const std::string& linear_solver() const { return linear_name_; }
   bool stop_requested() const;
@@ -81,6 +97,7 @@ class IdaIntegrator {
   LinearSolverHandle ls_;
   NonlinearSolverHandle nls_;  // declared before mem_: IDA is freed first
   double first_correction_ = 0.0;
+  NonFinite nonfinite_;
   IdaHandle mem_;
   bool sparse_ = false;
   bool initialised_ = false;

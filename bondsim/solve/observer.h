@@ -29,6 +29,18 @@ struct Sample {
 
 enum class RunEnd { Completed, Interrupted, Failed };
 
+// A relation that crossed (a root found by IDA), for observers that want its parts.
+struct RelationEvent {
+  double t = 0.0;
+  std::string where;      // "FILE:LINE:COL" where the model wrote it ("" if unknown)
+  std::string relation;   // as `bondsim check` prints it, e.g. "(height.q < 0)"
+  bool became_true = false;
+  // "FILE:LINE:COL: (height.q < 0) became true"
+  std::string text() const {
+    return (where.empty() ? "" : where + ": ") + relation + (became_true ? " became true" : " became false");
+  }
+};
+
 class Observer {
  public:
   virtual ~Observer() = default;
@@ -39,6 +51,8 @@ class Observer {
   virtual void begin(const RunHeader&) {}
   virtual void sample(const Sample& s) = 0;
   virtual void event(double /*t*/, const std::string& /*what*/) {}
+  // The solver reports relation crossings here; by default as event(t, e.text()).
+  virtual void relation_event(const RelationEvent& e) { event(e.t, e.text()); }
   virtual void end(RunEnd, double /*t_reached*/) {}
 };
 

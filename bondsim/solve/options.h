@@ -36,6 +36,14 @@ struct SolverOptions {
   bool stop_at_outputs = false;
   int max_event_iterations = 20;
   long max_steps_per_output = 200000;
+  // Budget of accepted IDA steps for the whole run (0: none).  In one-step mode IDA's
+  // own per-call limit never triggers, so without a budget a run whose steps collapse
+  // (a singularity, chattering) would go on until a signal stops it.
+  long max_steps = 10000000;
+  // A step this small relative to max(|t|, t_end - t_start), sustained for
+  // stagnation_steps steps in a row, ends the run as stagnating.
+  double stagnation_step = 1e-12;
+  int stagnation_steps = 500;
   // Polled during the run (every residual evaluation): non-zero stops it cleanly.
   const std::atomic<int>* stop_request = nullptr;
 };

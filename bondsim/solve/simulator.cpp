@@ -39,11 +39,12 @@ struct Simulator::Impl {
   std::vector<double> inputs, modes;
   std::unique_ptr<IdaIntegrator> ida;
   ConstraintProjection projection;
-  dae::TapeWorkspace output_workspace, send_workspace, truth_workspace, hold_workspace;
+  dae::TapeWorkspace output_workspace, send_workspace, truth_workspace, hold_workspace, root_workspace;
   std::vector<double> outputs, sends;
   std::vector<double> y_plain, yp_plain;  // n == 0 or before IDA exists
   StepPolynomial poly;                    // the last step's interpolant
   std::vector<double> ybuf, ypbuf;        // interpolated unknowns at a sample
+  std::vector<double> y_ahead;            // the state a moment ahead (settled_truth)
   bool full_state = false;                // some observer reads Sample::y / yp
 
   Impl(const dae::CompiledDae& m, SolverOptions o)
@@ -54,6 +55,7 @@ struct Simulator::Impl {
         send_workspace(m.sends()),
         truth_workspace(m.truth()),
         hold_workspace(m.holds()),
+        root_workspace(m.roots()),
         outputs(m.dae().outputs.size()),
         sends(m.sends().root_slots().size()) {
     for (const auto& in : m.dae().inputs) inputs.push_back(in.initial);
@@ -61,6 +63,7 @@ struct Simulator::Impl {
     y_plain.assign(m.size(), 0.0);
     yp_plain.assign(m.size(), 0.0);
     ybuf.assign(m.size(), 0.0);
+    y_ahead.assign(m.size(), 0.0);
     ypbuf.assign(m.size(), 0.0);
     if (m.size() > 0) ida = std::make_unique<IdaIntegrator>(m, opt);
     stats.unknowns = m.size();
@@ -88,9 +91,80 @@ struct Simulator::Impl {
     return v;
   }
 
-  std::string relation_text(std::size_t k) const {
-    const auto& r = model.relations()[k];
-    return location_prefix(r.where) + model.dae().text(r.node);
+  // Truth of every relation at t, except for one on its boundary (its root function
+  // within atol of 0: a height of 0 moving down, sin(t) > 0 at t = 0, a velocity that
+  // just stopped against friction), which takes the side the motion is heading for: the
+  // sign of g(t + dt, y + dt y') - g(t, y).  If the motion does not leave the boundary,
+  // the relation keeps its value (the mode at a restart, its value at t0).  IDA's root
+  // finding ignores a root function that is zero where integration starts, so a mode
+  // read on the boundary itself would never switch; and after an event, reading the
+  // rounding error left in g (v = 1e-16 after a stop) would flip the mode back and forth.
+  // heading[k]: relation k is on its boundary and the motion leaves it (to the side
+  // now[k] says).
+  std::vector<double> settled_truth(double t, bool initial, std::vector<bool>& heading) {
+    std::vector<double> now = truth(t);
+    heading.assign(now.size(), false);
+    if (now.empty()) return now;
+    root_workspace.run(at(t));
+    std::vector<double> g0(now.size());
+    bool any = false;
+    for (std::size_t k = 0; k < now.size(); ++k) {
+      g0[k] = root_workspace.root(k);
+      any = any || std::fabs(g0[k]) <= opt.atol;
+    }
+    if (!any) return now;
+    const double span = opt.t_end - t;
+    const double dt = 1e-6 * (span > 0.0 ? std::min(opt.output_interval, span) : opt.output_interval);
+    for (std::size_t i = 0; i < model.size(); ++i) y_ahead[i] = y()[i] + dt * yp()[i];
+    root_workspace.run({t + dt, y_ahead.data(), yp(), inputs.data(), modes.data()});
+    for (std::size_t k = 0; k < now.size(); ++k) {
+      if (!(std::fabs(g0[k]) <= opt.atol)) continue;
+      const double dg = root_workspace.root(k) - g0[k];
+      heading[k] = dg != 0.0;
+      if (dg > 0.0) now[k] = 1.0;
+      else if (dg < 0.0) now[k] = 0.0;
+      else if (!initial) now[k] = modes[k];
+    }
+    return now;
+  }
+
+  std::string equation_text(std::size_t row) const {
+    const auto& e = model.dae().equations[row];
+    return location_prefix(e.where) + "equation of " + e.origin;
+  }
+
+  // The equation IDA integrates for unknown i: the first whose iteration-matrix column i
+  // has a derivative entry (a state's), else any entry.
+  std::size_t equation_of(std::size_t i) const {
+    std::size_t any = model.dae().equations.size();
+    const auto& entries = model.jacobian_entries();
+    const auto& starts = model.column_starts();
+    for (auto k = starts[i]; k < starts[i + 1]; ++k) {
+      const auto& e = entries[static_cast<std::size_t>(k)];
+      if (e.dyp != dae::JacobianEntry::kZero) return e.row;
+      if (any == model.dae().equations.size()) any = e.row;
+    }
+    return any;
+  }
+
+  // "largest error estimates: x (m.bgm:3:3: equation of ...), ..." from IDA's last step.
+  std::string largest_errors() {
+    if (!ida) return "";
+    std::string s;
+    for (std::size_t i : ida->largest_errors(3)) {
+      const std::size_t row = equation_of(i);
+      s += (s.empty() ? "; largest error estimates: " : ", ") + model.dae().unknowns[i].name;
+      if (row < model.dae().equations.size()) s += " (" + equation_text(row) + ")";
+    }
+    return s;
+  }
+
+  // Why IDA's last call failed: the equation that went inf or NaN, if one did.
+  std::string nonfinite_text() const {
+    if (!ida || !ida->nonfinite().seen) return "";
+    const auto& nf = ida->nonfinite();
+    const std::string value = std::isnan(nf.value) ? "nan" : fmt(nf.value);  // not "-nan"
+    return equation_text(nf.equation) + " is " + value + " at t = " + fmt(nf.t) + " s; ";
   }
 
   // Projection of the states onto the leftover constraints.  At t0 the model's fixed
@@ -132,16 +206,20 @@ struct Simulator::Impl {
       const auto& u = model.dae().unknowns[states[k]];
       const double moved = std::fabs(y()[states[k]] - target[k]);
       if (u.start_fixed && moved > 1e-9 * (1.0 + std::fabs(target[k])))
-        warnings.push_back(location_prefix(u.where) + "initial value " + u.name + " = " +
+        warnings.push_back(location_prefix(u.start_where.file.empty() ? u.where : u.start_where) +
+                           "initial value " + u.name + " = " +
                            fmt(target[k]) + " changed to " + fmt(y()[states[k]]) +
                            " to satisfy the model's constraints");
     }
   }
 
   // Consistent restart at t: projection, IDACalcIC, then event iteration until the
-  // modes agree with the relations they hold (those in `exempt` were just set from the
-  // direction of their crossing and are left alone: at their root they read either way).
-  void restart(double t, double tout1, bool initial, const std::vector<bool>& exempt) {
+  // modes agree with the relations they hold.  Those in `exempt` were just set from the
+  // direction of their crossing and are left alone (at their root they read either
+  // way), unless the motion in the new mode heads straight back across the boundary: a
+  // friction force that reverses the velocity it was opposing (sign(v) when v stops)
+  // would otherwise cross again at once, and again, at the same instant.
+  void restart(double t, double tout1, bool initial, std::vector<bool> exempt) {
     for (int iteration = 0;; ++iteration) {
       if (iteration > opt.max_event_iterations)
         throw RunFailure{"event iteration did not settle at t = " + fmt(t) + " s"};
@@ -149,16 +227,32 @@ struct Simulator::Impl {
       if (ida) {
         // IDACalcIC only takes the scale of its trial step from tout1; it must not be t.
         if (!(tout1 - t > 1e-3 * opt.output_interval)) tout1 = t + opt.output_interval;
+        ida->clear_nonfinite();
         if (ida->restart(t, tout1, held()))
           ++stats.restarts;
         else
-          throw RunFailure{"no consistent initial values at t = " + fmt(t) + " s: " +
-                           ida->last_error()};
+          throw RunFailure{nonfinite_text() + "no consistent initial values at t = " + fmt(t) +
+                           " s: " + ida->last_error() + largest_residuals(t)};
       }
-      const std::vector<double> now = truth(t);
+      std::vector<bool> heading;
+      const std::vector<double> now = settled_truth(t, initial, heading);
+      // Crossed relations that turn straight back are undone one kind at a time: those
+      // that would become false first (sign(v) at a stop: v < 0 just became true with
+      // v = -1e-16, and the friction it switched on pushes v back up, while v > 0 just
+      // became false and the same push heads it to true; undoing both at once would
+      // only swap them).  Fewer relations true is the mode a stop settles in.
+      std::vector<bool> turned(modes.size(), false);
+      bool turns_off = false;
+      for (std::size_t k = 0; k < modes.size(); ++k) {
+        turned[k] = !exempt.empty() && exempt[k] && heading[k] && now[k] != modes[k];
+        turns_off = turns_off || (turned[k] && now[k] == 0.0);
+      }
       bool changed = false;
       for (std::size_t k = 0; k < modes.size(); ++k) {
-        if (!exempt.empty() && exempt[k]) continue;
+        if (!exempt.empty() && exempt[k]) {
+          if (!turned[k] || (turns_off && now[k] != 0.0)) continue;
+          exempt[k] = false;  // it turned back: from now on an ordinary relation
+        }
         if (now[k] != modes[k]) {
           modes[k] = now[k];
           changed = true;
@@ -166,6 +260,26 @@ struct Simulator::Impl {
       }
       if (!changed) return;
     }
+  }
+
+  // "; largest residuals: ..." at the start values a failed initialisation began from.
+  std::string largest_residuals(double t) {
+    dae::TapeWorkspace w(model.residual());
+    w.run(at(t));
+    std::vector<std::size_t> rows(w.roots());
+    for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = i;
+    const auto size = [&](std::size_t i) {
+      const double r = std::fabs(w.root(i));
+      return std::isnan(r) ? std::numeric_limits<double>::infinity() : r;
+    };
+    const std::size_t k = std::min<std::size_t>(3, rows.size());
+    std::partial_sort(rows.begin(), rows.begin() + static_cast<std::ptrdiff_t>(k), rows.end(),
+                      [&](std::size_t a, std::size_t b) { return size(a) > size(b); });
+    std::string s;
+    for (std::size_t j = 0; j < k && size(rows[j]) > 0.0; ++j)
+      s += (s.empty() ? "; largest residuals at the start values: " : ", ") + equation_text(rows[j]) +
+           " (" + fmt(w.root(rows[j])) + ")";
+    return s;
   }
 
   // An output row from given unknowns (the consistent ones after a restart, or values
@@ -206,6 +320,26 @@ struct Simulator::Impl {
     }
   }
 
+  long steps_taken = 0;
+  int small_steps = 0;
+
+  // A run whose steps collapse (a singularity, chattering of a discontinuity that is not
+  // an event) or that exceeds its step budget ends with the solver's time and the
+  // unknowns with the largest error estimates, instead of running until a signal.
+  void check_progress(double t) {
+    ++steps_taken;
+    if (opt.max_steps > 0 && steps_taken > opt.max_steps)
+      throw RunFailure{nonfinite_text() + "step budget of " + std::to_string(opt.max_steps) +
+                       " steps (--max-steps) used up at t = " + fmt(t) + " s" + largest_errors()};
+    const double scale = std::max(std::fabs(t), opt.t_end - opt.t_start);
+    const double h = std::fabs(ida->last_step());
+    small_steps = h < opt.stagnation_step * scale ? small_steps + 1 : 0;
+    if (small_steps >= opt.stagnation_steps)
+      throw RunFailure{nonfinite_text() + "the run stagnates at t = " + fmt(t) + " s: " + std::to_string(small_steps) +
+                       " steps in a row shorter than " + fmt(opt.stagnation_step * scale) + " s (last " +
+                       fmt(h) + " s)" + largest_errors()};
+  }
+
   bool has_holds() const { return !model.dae().holds.empty(); }
 
   // The held values from the point (t, yy, yyp) and the current inputs; all are
@@ -236,20 +370,34 @@ struct Simulator::Impl {
   }
 
   // Returns the relations whose modes were set from their crossing.
+  // The crossings IDA found at t: new modes from their directions, a consistent
+  // restart, then the events (those whose mode the restart did not turn back).
   std::vector<bool> handle_roots(double t, double tout1) {
     const std::vector<int> found = ida->roots_found();
+    const std::vector<double> before = modes;
     std::vector<bool> exempt(found.size(), false);
     for (std::size_t k = 0; k < found.size(); ++k) {
       if (found[k] == 0) continue;
       // g > 0 where the relation holds: rising means it just became true.
       modes[k] = found[k] > 0 ? 1.0 : 0.0;
       exempt[k] = true;
-      ++stats.events;
-      const std::string what = relation_text(k) + (found[k] > 0 ? " became true" : " became false");
-      for (Observer* o : observers) o->event(t, what);
     }
     ida->add_counters(stats);
     restart(t, tout1, false, exempt);
+    for (std::size_t k = 0; k < found.size(); ++k) {
+      if (found[k] == 0 || modes[k] == before[k]) {
+        exempt[k] = false;
+        continue;
+      }
+      ++stats.events;
+      RelationEvent e;
+      e.t = t;
+      const auto& r = model.relations()[k];
+      if (!r.where.file.empty()) e.where = format_location(r.where);
+      e.relation = model.dae().text(r.node);
+      e.became_true = modes[k] != 0.0;
+      for (Observer* o : observers) o->relation_event(e);
+    }
     return exempt;
   }
 
@@ -306,10 +454,14 @@ struct Simulator::Impl {
         double tret = t_stop;
         // tout only sets IDA's first step size: the next row's time, not the end.
         const double tout = clock.first_step_target(t, t_stop);
+        ida->clear_nonfinite();
         const int flag = ida->step(tout, tret, held());
         // (Before the flag: a stop makes the step fail.)
         if ((interrupted = stop_requested())) break;
-        if (flag < 0) throw RunFailure{"IDA failed at t = " + fmt(tret) + " s: " + ida->last_error()};
+        if (flag < 0)
+          throw RunFailure{nonfinite_text() + "IDA failed at t = " + fmt(tret) + " s: " +
+                           ida->last_error() + largest_errors()};
+        check_progress(tret);
         ida->load_polynomial(poly);
         measure_drift(tret);
         const bool root = flag == IDA_ROOT_RETURN;

@@ -8,6 +8,7 @@ add_executable(test_engine_models
   test_scotch_yoke.cpp
   test_flow_driven_inertia.cpp
   test_bouncing_mass.cpp
+  test_switching_events.cpp
 )
 target_link_libraries(test_engine_models PRIVATE bondsim_graph bondsim_solve GTest::gtest_main)
 target_compile_definitions(test_engine_models PRIVATE
@@ -18,6 +19,8 @@ gtest_discover_tests(test_engine_models DISCOVERY_TIMEOUT 60)
 # The bondsim program itself, run as a child process.
 add_executable(test_engine_cli
   test_cli.cpp
+  test_cli_run_errors.cpp
+  test_cli_set_events.cpp
   test_csv_streaming.cpp
 )
 # The plot test reads the run's CSV (bondsim_plot) and decodes the PNG (bondsim_visual_image).
