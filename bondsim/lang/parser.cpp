@@ -97,15 +97,17 @@ class Parser {
     if (!at(Tok::Ident)) fail(peek(), what);
     return next();
   }
-  // A missing ';' is reported right after the token it should follow, on that token's
-  // line, not at whatever comes next (often a line or more further down).
+  // A ';' missing at the end of a line is reported right after the token it should
+  // follow, not at whatever comes next (often a line or more further down); something
+  // else on the same line is reported where it stands.
   void semicolon() {
     if (at(Tok::Semicolon)) {
       next();
       return;
     }
     const Token& prev = toks_[pos_ > 0 ? pos_ - 1 : 0];
-    throw SourceError(pos_ > 0 ? prev.end : peek().loc,
+    const bool line_ended = pos_ > 0 && peek().loc.line != prev.end.line;
+    throw SourceError(line_ended ? prev.end : peek().loc,
                       "found " + describe(peek()) + ", expected ';'" +
                           (pos_ > 0 ? " after " + describe(prev) : std::string()));
   }

@@ -220,9 +220,11 @@ struct Simulator::Impl {
   // friction force that reverses the velocity it was opposing (sign(v) when v stops)
   // would otherwise cross again at once, and again, at the same instant.
   void restart(double t, double tout1, bool initial, std::vector<bool> exempt) {
+    std::string flipping;  // the relations the last iteration switched
     for (int iteration = 0;; ++iteration) {
       if (iteration > opt.max_event_iterations)
-        throw RunFailure{"event iteration did not settle at t = " + fmt(t) + " s"};
+        throw RunFailure{"event iteration did not settle at t = " + fmt(t) + " s: " + flipping +
+                         " keep switching (no mode is consistent with the motion)"};
       project(t, initial);
       if (ida) {
         // IDACalcIC only takes the scale of its trial step from tout1; it must not be t.
@@ -254,6 +256,9 @@ struct Simulator::Impl {
           exempt[k] = false;  // it turned back: from now on an ordinary relation
         }
         if (now[k] != modes[k]) {
+          if (!changed) flipping.clear();
+          const auto& r = model.relations()[k];
+          flipping += (flipping.empty() ? "" : ", ") + location_prefix(r.where) + model.dae().text(r.node);
           modes[k] = now[k];
           changed = true;
         }

@@ -92,3 +92,12 @@ TEST(CliRunErrors, ConflictingInitialFlowsPointAtTheirF0) {
   EXPECT_TRUE(at_a || at_b) << f.err;
   EXPECT_TRUE(has(f.err, "is not kept")) << f.err;
 }
+
+TEST(CliRunErrors, FrictionWithoutAConsistentModeEndsAtTheStop) {
+  const Finished f = run({kExe, "run", model("coulomb_held.bgm"), "--out", csv("held")}, "held");
+  EXPECT_EQ(f.exit_code, 1) << f.err;
+  // The stop: t = m v0 / (Ff + F) = 16/3 s.
+  EXPECT_TRUE(has(f.err, "event iteration did not settle at t = 5.333333333 s: ")) << f.err;
+  EXPECT_TRUE(has(f.err, "coulomb_held.bgm:12:3: (mass.f")) << f.err;
+  EXPECT_TRUE(has(f.err, "keep switching")) << f.err;
+}
