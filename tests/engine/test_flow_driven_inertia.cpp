@@ -21,7 +21,8 @@ TEST(FlowDrivenInertia, MomentumIsDictatedAndTheEffortFollows) {
             1e-7);
   ASSERT_EQ(r.warnings.size(), 1u);
   EXPECT_NE(r.warnings[0].find("changed to 0.7"), std::string::npos) << r.warnings[0];
-  EXPECT_NE(r.warnings[0].find("flow_driven_inertia.bgm:"), std::string::npos) << r.warnings[0];
+  // At the p0 argument that was overridden, not at the bond.
+  EXPECT_NE(r.warnings[0].find("flow_driven_inertia.bgm:11:18: "), std::string::npos) << r.warnings[0];
   EXPECT_EQ(r.analysis.max_differentiations, 1u);
   // The differentiated constraint's lower form drifts by the global error: measured
   // 1.5e-9.  Bound: ~3x.
