@@ -99,27 +99,30 @@ struct Simulator::Impl {
   // finding ignores a root function that is zero where integration starts, so a mode
   // read on the boundary itself would never switch; and after an event, reading the
   // rounding error left in g (v = 1e-16 after a stop) would flip the mode back and forth.
-  // heading[k]: relation k is on its boundary and the motion leaves it (to the side
-  // now[k] says).
-  std::vector<double> settled_truth(double t, bool initial, std::vector<bool>& heading) {
+  // crossed[k]: relation k was just crossed, so it is on its boundary whatever its g
+  // reads (the rounding error left of a root found at t = 8 on a velocity of 4e5 m/s is
+  // 4e-11 m/s).  heading[k]: relation k is on its boundary and the motion leaves it (to
+  // the side now[k] says).
+  std::vector<double> settled_truth(double t, bool initial, const std::vector<bool>& crossed,
+                                    std::vector<bool>& heading) {
     std::vector<double> now = truth(t);
     heading.assign(now.size(), false);
     if (now.empty()) return now;
     root_workspace.run(at(t));
     std::vector<double> g0(now.size());
-    bool any = false;
-    for (std::size_t k = 0; k < now.size(); ++k) {
-      g0[k] = root_workspace.root(k);
-      any = any || std::fabs(g0[k]) <= opt.atol;
-    }
-    if (!any) return now;
+    for (std::size_t k = 0; k < now.size(); ++k) g0[k] = root_workspace.root(k);
     const double span = opt.t_end - t;
     const double dt = 1e-6 * (span > 0.0 ? std::min(opt.output_interval, span) : opt.output_interval);
     for (std::size_t i = 0; i < model.size(); ++i) y_ahead[i] = y()[i] + dt * yp()[i];
     root_workspace.run({t + dt, y_ahead.data(), yp(), inputs.data(), modes.data()});
+    // Also on the boundary: a root function that the motion takes across 0 within a
+    // thousand rounding units of t (what root finding leaves of a root, whatever g's units).
+    const double t_round = 1e3 * std::numeric_limits<double>::epsilon() * std::max(std::fabs(t), opt.output_interval);
     for (std::size_t k = 0; k < now.size(); ++k) {
-      if (!(std::fabs(g0[k]) <= opt.atol)) continue;
       const double dg = root_workspace.root(k) - g0[k];
+      const bool on_boundary = (!crossed.empty() && crossed[k]) || std::fabs(g0[k]) <= opt.atol ||
+                               std::fabs(g0[k]) * dt <= std::fabs(dg) * t_round;
+      if (!on_boundary) continue;
       heading[k] = dg != 0.0;
       if (dg > 0.0) now[k] = 1.0;
       else if (dg < 0.0) now[k] = 0.0;
@@ -221,6 +224,7 @@ struct Simulator::Impl {
   // would otherwise cross again at once, and again, at the same instant.
   void restart(double t, double tout1, bool initial, std::vector<bool> exempt) {
     std::string flipping;  // the relations the last iteration switched
+    const std::vector<bool> crossed = exempt;
     for (int iteration = 0;; ++iteration) {
       if (iteration > opt.max_event_iterations)
         throw RunFailure{"event iteration did not settle at t = " + fmt(t) + " s: " + flipping +
@@ -237,7 +241,7 @@ struct Simulator::Impl {
                            " s: " + ida->last_error() + largest_residuals(t)};
       }
       std::vector<bool> heading;
-      const std::vector<double> now = settled_truth(t, initial, heading);
+      const std::vector<double> now = settled_truth(t, initial, crossed, heading);
       // Crossed relations that turn straight back are undone one kind at a time: those
       // that would become false first (sign(v) at a stop: v < 0 just became true with
       // v = -1e-16, and the friction it switched on pushes v back up, while v > 0 just

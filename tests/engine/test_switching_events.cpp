@@ -105,3 +105,17 @@ TEST(SwitchingFunctions, CoulombFrictionBringsAMassToRestInBoundedSteps) {
   // never reached the end; with it the rest is one mode.
   EXPECT_LT(r.stats.steps, 2000);
 }
+
+TEST(SwitchingFunctions, AFastStopSettlesWhateverTheScaleOfTheVelocity) {
+  const EngineRun r = run_model("coulomb_stop_fast.bgm");
+  ASSERT_EQ(r.outcome.end, bondsim::solve::RunEnd::Completed) << r.outcome.message;
+  const double m = 2, Ff = 1e5, v0 = 4e5, t1 = m * v0 / Ff, x1 = m * v0 * v0 / (2 * Ff);
+  ASSERT_EQ(r.rec.events.size(), 1u);
+  EXPECT_NEAR(r.rec.events[0].first, t1, 1e-9);
+  // x reaches 1.6e6 m; measured 7e-10 m, the bound ~14x that.
+  const double worst = max_error(r.rec, "x_m", [&](double t) {
+    return t <= t1 ? v0 * t - 0.5 * Ff / m * t * t : x1;
+  });
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_LT(r.stats.steps, 2000);
+}
