@@ -91,10 +91,10 @@ struct Simulator::Impl {
     return v;
   }
 
-  // Truth of every relation at t, except for one on its boundary (its root function
-  // within atol of 0: a height of 0 moving down, sin(t) > 0 at t = 0, a velocity that
-  // just stopped against friction), which takes the side the motion is heading for: the
-  // sign of g(t + dt, y + dt y') - g(t, y).  If the motion does not leave the boundary,
+  // Truth of every relation at t, except for one on its boundary (what counts as on it:
+  // below; a height of 0 moving down, sin(t) > 0 at t = 0, a velocity that just stopped
+  // against friction), which takes the side the motion is heading for: the sign of
+  // g(t + dt, y + dt y') - g(t, y).  If the motion does not leave the boundary,
   // the relation keeps its value (the mode at a restart, its value at t0).  IDA's root
   // finding ignores a root function that is zero where integration starts, so a mode
   // read on the boundary itself would never switch; and after an event, reading the
@@ -378,9 +378,9 @@ struct Simulator::Impl {
     return changed;
   }
 
-  // Returns the relations whose modes were set from their crossing.
   // The crossings IDA found at t: new modes from their directions, a consistent
   // restart, then the events (those whose mode the restart did not turn back).
+  // Returns the relations whose modes were set from their crossing.
   std::vector<bool> handle_roots(double t, double tout1) {
     const std::vector<int> found = ida->roots_found();
     const std::vector<double> before = modes;
