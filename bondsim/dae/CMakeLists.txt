@@ -2,6 +2,7 @@
 # structure, index reduction, compiled residual and Jacobian).
 add_library(bondsim_dae
   expr.cpp
+  table.cpp
   derivative.cpp
   substitute.cpp
   alias.cpp

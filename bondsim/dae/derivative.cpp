@@ -49,6 +49,7 @@ ExprId Differentiator::rule(ExprId e) {
     case Op::Const: return p.zero();
     case Op::Time: case Op::Var: case Op::Der: case Op::Input: return leaf_derivative_(e);
     case Op::Select: return p.select(n.a, memo_.at(n.b), memo_.at(n.c));
+    case Op::Table: return p.mul(p.table(n.b, n.c + 1, n.a), memo_.at(n.a));
     default: break;
   }
   const ExprId a = n.a, b = n.b;

@@ -5,6 +5,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "bondsim/dae/table.h"
+
 namespace bondsim::dae {
 
 int arity(Op op) {
@@ -13,7 +15,7 @@ int arity(Op op) {
       return 0;
     case Op::Neg: case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Sin: case Op::Cos:
     case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Sinh: case Op::Cosh:
-    case Op::Tanh: case Op::Abs: case Op::Sign: case Op::Not:
+    case Op::Tanh: case Op::Abs: case Op::Sign: case Op::Not: case Op::Table:
       return 1;
     case Op::Select:
       return 3;
@@ -60,6 +62,7 @@ const char* op_name(Op op) {
     case Op::Or: return "or";
     case Op::Not: return "not";
     case Op::Select: return "if";
+    case Op::Table: return "table";
   }
   return "?";
 }
@@ -195,6 +198,18 @@ ExprId ExprPool::select(ExprId cond, ExprId if_true, ExprId if_false) {
   return intern(Node{Op::Select, cond, if_true, if_false, 0.0});
 }
 
+std::uint32_t ExprPool::add_table(std::shared_ptr<const InterpolationTable> table) {
+  tables_.push_back(std::move(table));
+  return static_cast<std::uint32_t>(tables_.size() - 1);
+}
+
+ExprId ExprPool::table(std::uint32_t table, std::uint32_t order, ExprId x) {
+  const InterpolationTable& t = *tables_.at(table);
+  if (order > t.max_order()) return zero_;
+  if (is_const(x)) return constant(t.value(node(x).value, order));
+  return intern(Node{Op::Table, x, table, order, 0.0});
+}
+
 double evaluate(const ExprPool& pool, ExprId id, double t, const double* y, const double* yp,
                 const double* inputs) {
   const Node& n = pool.node(id);
@@ -207,6 +222,7 @@ double evaluate(const ExprPool& pool, ExprId id, double t, const double* y, cons
     case Op::Select:
       return evaluate(pool, n.a, t, y, yp, inputs) != 0.0 ? evaluate(pool, n.b, t, y, yp, inputs)
                                                            : evaluate(pool, n.c, t, y, yp, inputs);
+    case Op::Table: return pool.table_data(n.b).value(evaluate(pool, n.a, t, y, yp, inputs), n.c);
     default: break;
   }
   const int k = arity(n.op);
@@ -236,6 +252,8 @@ std::string ExprPool::to_string(ExprId id, const LeafNamer& leaf_name) const {
     case Op::Select:
       return "if(" + to_string(n.a, leaf_name) + ", " + to_string(n.b, leaf_name) + ", " +
              to_string(n.c, leaf_name) + ")";
+    case Op::Table:  // the order-th derivative as primes: table(...)''(x)
+      return table_data(n.b).name() + std::string(n.c, '\'') + "(" + to_string(n.a, leaf_name) + ")";
     default: break;
   }
   std::string s = std::string(op_name(n.op)) + "(" + to_string(n.a, leaf_name);

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -36,6 +37,9 @@ enum class Op : std::uint8_t {
   // condition is an event: the solver holds its truth value fixed between root-found
   // crossings, so residuals stay smooth inside a mode.
   Select,
+  // Table(x): derivative c (0: the value) of interpolation table b (ExprPool::table_data)
+  // at a; one operand.
+  Table,
 };
 
 // Number of operands of an operator (0 for leaves).
@@ -44,9 +48,12 @@ int arity(Op op);
 const char* op_name(Op op);
 bool is_relation(Op op);  // Lt, Le, Gt, Ge
 
+class InterpolationTable;
+
 struct Node {
   Op op = Op::Const;
   std::uint32_t a = 0, b = 0, c = 0;  // operands (ExprId) or, for Var/Der/Input, the index
+                                      // (Table: a the operand, b the table, c the order)
   double value = 0.0;                 // for Const
   bool operator==(const Node&) const = default;
 };
@@ -66,6 +73,12 @@ class ExprPool {
   ExprId unary(Op op, ExprId a);
   ExprId binary(Op op, ExprId a, ExprId b);
   ExprId select(ExprId cond, ExprId if_true, ExprId if_false);
+  // Tables are added once and referred to by index; table(k, order, x) is the order-th
+  // derivative of table k at x (constant 0 above the table's max_order()).
+  std::uint32_t add_table(std::shared_ptr<const InterpolationTable> table);
+  ExprId table(std::uint32_t table, std::uint32_t order, ExprId x);
+  const InterpolationTable& table_data(std::uint32_t table) const { return *tables_[table]; }
+  const std::vector<std::shared_ptr<const InterpolationTable>>& tables() const { return tables_; }
 
   // Convenience wrappers.
   ExprId add(ExprId a, ExprId b) { return binary(Op::Add, a, b); }
@@ -95,6 +108,7 @@ class ExprPool {
 
   std::vector<Node> nodes_;
   std::unordered_map<Node, ExprId, NodeHash> index_;
+  std::vector<std::shared_ptr<const InterpolationTable>> tables_;
   ExprId zero_ = 0, one_ = 0;
 };
 

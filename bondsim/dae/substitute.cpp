@@ -34,6 +34,7 @@ ExprId Substitution::rebuild(ExprId e) {
     case 0:
       return n.op == Op::Const ? e : leaf_map_(e);
     case 1:
+      if (n.op == Op::Table) return pool_.table(n.b, n.c, memo_.at(n.a));
       return pool_.unary(n.op, memo_.at(n.a));
     case 2:
       return pool_.binary(n.op, memo_.at(n.a), memo_.at(n.b));

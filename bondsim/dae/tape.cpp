@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "bondsim/dae/table.h"
+
 namespace bondsim::dae {
 
 namespace {
@@ -46,6 +48,7 @@ Tape::Code code_of(Op op) {
     case Op::Or: return Tape::Code::Or;
     case Op::Not: return Tape::Code::Not;
     case Op::Select: return Tape::Code::Select;
+    case Op::Table: return Tape::Code::Table;
     case Op::Const: break;
   }
   throw std::logic_error(std::string("tape: no instruction for ") + op_name(op));
@@ -107,7 +110,11 @@ Tape::Tape(const ExprPool& pool, std::span<const ExprId> roots, const ModeMap& m
       const int k = arity(n.op);
       in.a = slot.at(n.a);
       lv = level.at(n.a);
-      if (k >= 2) {
+      if (n.op == Op::Table) {  // b: the table, c: the derivative order
+        in.b = n.b;
+        in.c = n.c;
+        tables_ = pool.tables();
+      } else if (k >= 2) {
         in.b = slot.at(n.b);
         lv = std::max(lv, level.at(n.b));
       }
@@ -184,6 +191,7 @@ void Tape::run(const EvalPoint& at, double* s) const {
       case Code::Or: EACH((s[in->a] != 0.0 || s[in->b] != 0.0) ? 1.0 : 0.0);
       case Code::Not: EACH(s[in->a] == 0.0 ? 1.0 : 0.0);
       case Code::Select: EACH(s[in->a] != 0.0 ? s[in->b] : s[in->c]);
+      case Code::Table: EACH(tables_[in->b]->value(s[in->a], in->c));
     }
   }
 }

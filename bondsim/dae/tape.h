@@ -11,6 +11,7 @@
 // value for that relation (the event mode), so a residual stays smooth between events.
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <unordered_map>
 #include <vector>
@@ -39,6 +40,7 @@ class Tape {
     Add, Sub, Mul, Div, Pow, Neg,
     Sqrt, Exp, Log, Sin, Cos, Tan, Asin, Acos, Atan, Atan2, Sinh, Cosh, Tanh, Abs, Sign,
     Min, Max, Lt, Le, Gt, Ge, And, Or, Not, Select,
+    Table,  // a: the operand's slot, b: the table, c: the derivative order
   };
   struct Instr {
     Code code;
@@ -75,6 +77,7 @@ class Tape {
   std::vector<double> constants_;  // initial slot values: constants, zeros elsewhere
   std::vector<std::uint32_t> roots_;
   std::vector<std::uint32_t> var_reads_, der_reads_;
+  std::vector<std::shared_ptr<const InterpolationTable>> tables_;  // the pool's, if read
 };
 
 // The slots one evaluation of a tape writes, for one evaluator (the residual, the

@@ -2,6 +2,7 @@
 add_library(bondsim_graph
   builtins.cpp
   connect.cpp
+  csv_data.cpp
   domains.cpp
   element_args.cpp
   equations.cpp
@@ -11,6 +12,7 @@ add_library(bondsim_graph
   instantiate.cpp
   load_model.cpp
   ports.cpp
+  tables.cpp
   value.cpp
 )
 target_include_directories(bondsim_graph PUBLIC ${PROJECT_SOURCE_DIR})

@@ -21,6 +21,7 @@
 #include "bondsim/dae/derivative.h"
 #include "bondsim/dae/system.h"
 #include "bondsim/graph/bond_graph.h"
+#include "bondsim/graph/csv_data.h"
 #include "bondsim/graph/domains.h"
 #include "bondsim/graph/load_model.h"
 #include "bondsim/graph/value.h"
@@ -210,6 +211,8 @@ class Elaborator {
   Value eval_input(Instance& scope, Symbol& sym, const std::string& name);
   Value integral(const Expr& call, Instance& scope);
   Value registry_call(const Expr& e, Instance& scope);
+  // tables.cpp
+  Value table_call(const Expr& e, Instance& scope);
 
  public:
   // equations.cpp (public for the element-equation helpers)
@@ -271,6 +274,8 @@ class Elaborator {
   std::vector<bool> args_busy_;                         // element arguments being evaluated
   std::optional<SourceLoc> ipc_at_;
   std::optional<SourceLoc> run_at_;
+  std::map<std::string, std::shared_ptr<const CsvData>> csv_files_;  // by resolved path
+  std::map<std::string, std::uint32_t> tables_;  // file, columns, method -> pool table
 };
 
 // Sets constant mode for its lifetime.

@@ -47,6 +47,7 @@ class FunctionCall {
   int size_arg(std::size_t i) { return el_.eval_int(*e_.args[i], scope_, "a size argument of " + name(), 1); }
   Value integral() { return el_.integral(e_, scope_); }
   Value registry_call() { return el_.registry_call(e_, scope_); }
+  Value table() { return el_.table_call(e_, scope_); }
 
  private:
   Elaborator& el_;
@@ -104,6 +105,8 @@ Value der(FunctionCall& c) {
 }
 
 Value integral(FunctionCall& c) { return c.integral(); }
+
+Value lookup_table(FunctionCall& c) { return c.table(); }
 
 Value transpose(FunctionCall& c) { return c.algebra().transpose(c.arg(0), c.where()); }
 
@@ -272,6 +275,8 @@ const std::map<std::string, Builtin>& builtins() {
     t["if"] = {3, 3, "if(condition, value if true, value if false)", conditional};
     t["der"] = {1, 1, "der(x)", der};
     t["integral"] = {0, kAny, "", integral};  // integral() checks its own arguments
+    t["table"] = {4, 5, "table(file, x column, y column, x) or table(file, x column, y column, x, \"cubic\")",
+                  lookup_table};
     t["transpose"] = {1, 1, "transpose(M)", transpose};
     t["cross"] = {2, 2, "cross(a, b) of two 3-vectors", cross};
     t["dot"] = {2, 2, "dot(a, b) of two vectors of one length", dot_or_norm};

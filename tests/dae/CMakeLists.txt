@@ -3,6 +3,7 @@
 add_executable(test_dae
   test_derivative.cpp
   test_tape.cpp
+  test_table.cpp
   test_jacobian.cpp
   test_alias.cpp
   test_explicit.cpp

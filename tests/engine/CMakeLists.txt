@@ -51,3 +51,14 @@ target_include_directories(test_engine_plot_layout PRIVATE ${PROJECT_SOURCE_DIR}
 bondsim_defaults(test_engine_plot_layout)
 gtest_discover_tests(test_engine_plot_layout DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+
+# The language's tables, event actions, initial equations, arrays and named bonds in
+# whole runs, against closed forms.
+add_executable(test_engine_language
+  test_language_tables.cpp
+)
+target_link_libraries(test_engine_language PRIVATE bondsim_graph bondsim_solve GTest::gtest_main)
+target_compile_definitions(test_engine_language PRIVATE
+  BONDSIM_ENGINE_MODELS="${CMAKE_CURRENT_SOURCE_DIR}/models")
+bondsim_defaults(test_engine_language)
+gtest_discover_tests(test_engine_language DISCOVERY_TIMEOUT 60)
