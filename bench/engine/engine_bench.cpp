@@ -171,6 +171,20 @@ int main(int argc, char** argv) {
                   defaults_of(lm.system).t_end / m.median_s, defaults_of(lm.system).t_end, m.median_s);
     std::fflush(stdout);
   }
+  // Event actions: the relay with hysteresis over 5000 s (about 200 switchings), the
+  // events (root-found crossings) and the when blocks fired per second of wall time.
+  if (!skip_models) {
+    const auto lm = bondsim::graph::load_model(std::filesystem::path(models) / "relay_heater.bgm", {});
+    bondsim::solve::SolverOptions opt = defaults_of(lm.system);
+    opt.t_end = 5000;
+    const Measure m = measure(lm.system, opt, reps);
+    row("relay_heater 5000 s", m, m.stats.linear_solver.c_str());
+    if (m.ok)
+      std::printf("|   relay_heater: %ld events (%ld when actions) in %.3f ms: %.0f events/s (median) |\n",
+                  m.stats.events, m.stats.when_fired, 1e3 * m.median_s,
+                  static_cast<double>(m.stats.events) / m.median_s);
+    std::fflush(stdout);
+  }
 
   std::printf("\n## Mass-spring chain, %g s, output every 10 ms, rtol 1e-6, atol 1e-8 (median of %d)\n\n",
               chain_t_end, reps);

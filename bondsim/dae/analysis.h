@@ -66,6 +66,8 @@ struct IndexOneDae {
   std::vector<Output> outputs;           // values over slot leaves
   std::vector<Input> inputs;
   std::vector<Hold> holds;               // values over slot leaves
+  std::vector<When> whens;               // over slot leaves; a reinit's target is the
+                                         // Var leaf of a differential slot
   std::optional<IpcSpec> ipc;            // sends over slot leaves
   RunDefaults defaults;
   std::vector<std::string> parameters;

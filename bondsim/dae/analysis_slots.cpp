@@ -144,6 +144,31 @@ void map_outputs(const System& sys, const ExplicitStage& ex, const IndexReductio
   }
   for (const Hold& h : sys.holds)
     out.holds.push_back({h.input, to_slots(h.value, h.where, "held value " + sys.inputs[h.input].name), h.where});
+  for (const When& w : sys.whens) {
+    When m;
+    m.where = w.where;
+    m.condition = to_slots(w.condition, w.where, "the condition of 'when'");
+    for (const WhenAction& a : w.actions) {
+      WhenAction b = a;
+      b.value = to_slots(a.value, a.where, "the new value of an action");
+      if (a.reinit) {
+        // An alias (x = -y) leaves the negated survivor: reinit that one with -value.
+        ExprId target = to_slots(a.target, a.where, "reinit");
+        if (pool.node(target).op == Op::Neg) {
+          target = pool.node(target).a;
+          b.value = pool.neg(b.value);
+        }
+        const Node tn = pool.node(target);
+        if (tn.op != Op::Var || !out.unknowns[tn.a].differential)
+          throw SourceError(a.where, "found reinit of " + model_text(sys, pool, a.target) +
+                                         ", which is not a state of the system (the equations determine it from "
+                                         "the others), expected reinit of an unknown whose der() is integrated");
+        b.target = target;
+      }
+      m.actions.push_back(b);
+    }
+    out.whens.push_back(std::move(m));
+  }
 }
 
 }  // namespace bondsim::dae::analysis

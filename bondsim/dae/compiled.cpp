@@ -40,6 +40,18 @@ CompiledDae::CompiledDae(IndexOneDae dae) : dae_(std::move(dae)) {
     }
   }
 
+  // ... and every relation of a when's condition (an event whose root the solver finds).
+  for (const When& w : dae_.whens) {
+    std::vector<ExprId> nodes;
+    leaves.nodes(w.condition, nodes);
+    for (ExprId e : nodes) {
+      const Op op = pool.node(e).op;
+      if (!is_relation(op) || modes_.count(e)) continue;
+      modes_.emplace(e, static_cast<std::uint32_t>(relations_.size()));
+      relations_.push_back({e, op, w.where});
+    }
+  }
+
   std::vector<ExprId> residuals;
   for (const DaeEquation& eq : dae_.equations) residuals.push_back(eq.residual);
   residual_ = Tape(pool, residuals, modes_);
@@ -103,6 +115,13 @@ CompiledDae::CompiledDae(IndexOneDae dae) : dae_(std::move(dae)) {
   std::vector<ExprId> held;
   for (const Hold& h : dae_.holds) held.push_back(h.value);
   holds_ = Tape(pool, held, modes_);
+  std::vector<ExprId> conditions, actions;
+  for (const When& w : dae_.whens) {
+    conditions.push_back(w.condition);
+    for (const WhenAction& a : w.actions) actions.push_back(a.value);
+  }
+  when_conditions_ = Tape(pool, conditions, modes_);
+  when_actions_ = Tape(pool, actions, modes_);
 
   // Constraints and their Jacobian with respect to the differential unknowns.
   std::vector<std::int64_t> state_index(n, -1);

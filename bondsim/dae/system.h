@@ -57,6 +57,24 @@ struct Hold {
   SourceLoc where;
 };
 
+// `when CONDITION { ... }`: where CONDITION turns from false to true at an event (a root
+// of one of its relations), every action's value is taken at the point of the event,
+// before any is applied; then each one sets its target and the solver restarts there.
+struct WhenAction {
+  bool reinit = true;         // reinit(x, v): `target` is the state's Var leaf (its model
+                              // expression); otherwise `input` is a discrete variable
+  ExprId target = 0;
+  std::uint32_t input = 0;
+  ExprId value = 0;
+  SourceLoc where;
+};
+
+struct When {
+  ExprId condition = 0;       // a logical expression of relations
+  std::vector<WhenAction> actions;
+  SourceLoc where;
+};
+
 // The model's IPC component (the paper's ring), if it has one.
 struct IpcSpec {
   struct Send {
@@ -100,6 +118,7 @@ struct System {
   std::vector<Output> outputs;
   std::vector<Input> inputs;
   std::vector<Hold> holds;
+  std::vector<When> whens;       // event actions; discrete variables are among the inputs
   std::vector<Annotation> annotations;
   std::optional<IpcSpec> ipc;
   RunDefaults defaults;

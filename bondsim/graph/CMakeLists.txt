@@ -14,6 +14,7 @@ add_library(bondsim_graph
   ports.cpp
   tables.cpp
   value.cpp
+  when.cpp
 )
 target_include_directories(bondsim_graph PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bondsim_graph PUBLIC bondsim_lang bondsim_dae)

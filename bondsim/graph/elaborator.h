@@ -213,6 +213,9 @@ class Elaborator {
   Value registry_call(const Expr& e, Instance& scope);
   // tables.cpp
   Value table_call(const Expr& e, Instance& scope);
+  // when.cpp
+  void declare_discrete(Instance& inst, const Stmt& s);
+  void when_block(Instance& inst, const Stmt& s);
 
  public:
   // equations.cpp (public for the element-equation helpers)

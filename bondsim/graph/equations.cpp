@@ -217,6 +217,7 @@ void Elaborator::statement_equations(Instance& inst) {
       case StmtKind::Run: run_defaults(inst, s); break;
       case StmtKind::Ipc: ipc_block(inst, s); break;
       case StmtKind::Hold: hold_value(inst, s); break;
+      case StmtKind::When: when_block(inst, s); break;
       default: break;
     }
   }

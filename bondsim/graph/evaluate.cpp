@@ -127,7 +127,10 @@ Ref Elaborator::lookup(Instance& scope, const std::string& name, const SourceLoc
       r.value = sym.value;
       return r;
     case Symbol::Kind::Hold:
-      if (const_mode_) throw NotConstant{loc, "held value " + scope.sub(name)};
+      if (const_mode_)
+        throw NotConstant{loc, (sym.stmt && sym.stmt->kind == lang::StmtKind::Discrete ? "discrete variable "
+                                                                                         : "held value ") +
+                                   scope.sub(name)};
       r.value = sym.value;
       return r;
     case Symbol::Kind::Signal:

@@ -83,6 +83,10 @@ enum class StmtKind {
   Ipc,        // ipc name? (server = "...", interval = x) { send a = v; receive b; }
   Run,        // run (t_end = ..., ...);
   Instance,   // KIND name [dim]? (args)?;   element, junction (0/1) or component
+  Discrete,   // discrete name [shape] = start;   changed only by `when` actions
+  When,       // when value { body }              body: Reinit and Assign actions
+  Reinit,     // reinit(lhs, value);              (in a when) a state set at the event
+  Assign,     // name = value;                    (in a when) a discrete variable set
 };
 
 struct Stmt {
@@ -104,6 +108,7 @@ struct Stmt {
   std::vector<Arg> sends;            // Ipc
   std::vector<Arg> receives;         // Ipc (value optional: the initial value)
   std::vector<Arg> contacts;         // Ipc: `receive contact NAME;`, the pair names (no value)
+  std::vector<Stmt> body;            // When: its actions
 };
 
 struct ComponentDef {

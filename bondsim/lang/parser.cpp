@@ -37,9 +37,9 @@ std::string BondEnd::text() const {
 
 namespace {
 
-constexpr std::array<std::string_view, 16> kStatementWords = {
+constexpr std::array<std::string_view, 18> kStatementWords = {
     "parameter", "port", "input", "signal", "hold", "variable", "state", "equation", "output",
-    "bond", "annotate", "ipc", "run", "import", "component", "model"};
+    "bond", "annotate", "ipc", "run", "import", "component", "model", "discrete", "when"};
 
 class Parser {
  public:
@@ -151,6 +151,8 @@ class Parser {
     if (w == "annotate") return annotate();
     if (w == "ipc") return ipc();
     if (w == "run") return run();
+    if (w == "discrete") return discrete();
+    if (w == "when") return when();
     if (w == "import" || w == "component" || w == "model")
       fail(t, "a statement; '" + w + "' is only allowed at the top level of a file");
     return instance();
@@ -219,6 +221,47 @@ class Parser {
     expect(Tok::Assign, "'=' and the expression to hold");
     s.value = expr();
     semicolon();
+    return s;
+  }
+
+  Stmt discrete() {
+    Stmt s = begin(StmtKind::Discrete);
+    declared_name(s, "a discrete variable's name");
+    optional_shape(s);
+    expect(Tok::Assign, "'=' and the discrete variable's initial value");
+    s.value = expr();
+    semicolon();
+    return s;
+  }
+
+  // when RELATION { reinit(x, expr); d = expr; ... }
+  Stmt when() {
+    Stmt s = begin(StmtKind::When);
+    s.value = expr();
+    expect(Tok::LBrace, "'{' to open the actions of 'when'");
+    while (!accept(Tok::RBrace)) {
+      Stmt a;
+      a.loc = peek().loc;
+      if (is_word("reinit") && peek(1).kind == Tok::LParen) {
+        a.kind = StmtKind::Reinit;
+        next();
+        next();
+        a.lhs = expr();
+        expect(Tok::Comma, "',' and the new value in reinit(state, value)");
+        a.value = expr();
+        expect(Tok::RParen, "')' to close reinit(state, value)");
+      } else if (at(Tok::Ident) && peek(1).kind == Tok::Assign) {
+        a.kind = StmtKind::Assign;
+        declared_name(a, "a discrete variable");
+        next();
+        a.value = expr();
+      } else {
+        fail(peek(), "an action ('reinit(state, value);' or 'discrete = value;') or '}'");
+      }
+      semicolon();
+      s.body.push_back(std::move(a));
+    }
+    accept(Tok::Semicolon);  // a block needs no ';' after its '}'
     return s;
   }
 

@@ -6,6 +6,7 @@ add_library(bondsim_solve
   serial_kernels.cpp
   ida_integrator.cpp
   output_clock.cpp
+  event_actions.cpp
   simulator.cpp
 )
 target_include_directories(bondsim_solve PUBLIC ${PROJECT_SOURCE_DIR})

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "bondsim/solve/event_actions.h"
 #include "bondsim/solve/ida_integrator.h"
 #include "bondsim/solve/output_clock.h"
 #include "bondsim/solve/projection.h"
@@ -39,6 +40,7 @@ struct Simulator::Impl {
   std::vector<double> inputs, modes;
   std::unique_ptr<IdaIntegrator> ida;
   ConstraintProjection projection;
+  EventActions actions;
   dae::TapeWorkspace output_workspace, send_workspace, truth_workspace, hold_workspace;
   std::vector<double> outputs, sends;
   std::vector<double> y_plain, yp_plain;  // n == 0 or before IDA exists
@@ -50,6 +52,7 @@ struct Simulator::Impl {
       : model(m),
         opt(std::move(o)),
         projection(m),
+        actions(m),
         output_workspace(m.outputs()),
         send_workspace(m.sends()),
         truth_workspace(m.truth()),
@@ -238,6 +241,7 @@ struct Simulator::Impl {
   // Returns the relations whose modes were set from their crossing.
   std::vector<bool> handle_roots(double t, double tout1) {
     const std::vector<int> found = ida->roots_found();
+    const std::vector<double> conditions_before = actions.conditions(at(t));
     std::vector<bool> exempt(found.size(), false);
     for (std::size_t k = 0; k < found.size(); ++k) {
       if (found[k] == 0) continue;
@@ -248,6 +252,7 @@ struct Simulator::Impl {
       const std::string what = relation_text(k) + (found[k] > 0 ? " became true" : " became false");
       for (Observer* o : observers) o->event(t, what);
     }
+    stats.when_fired += static_cast<long>(actions.fire(conditions_before, at(t), y(), inputs.data()));
     ida->add_counters(stats);
     restart(t, tout1, false, exempt);
     return exempt;

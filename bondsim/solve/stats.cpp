@@ -25,6 +25,10 @@ std::string RunStats::format() const {
     std::snprintf(buf, sizeof buf, "exchanges at events: %ld\n", event_exchanges);
     s += buf;
   }
+  if (when_fired > 0) {
+    std::snprintf(buf, sizeof buf, "when actions: %ld\n", when_fired);
+    s += buf;
+  }
   if (constraints > 0) {
     std::snprintf(buf, sizeof buf, "constraint drift: max |residual| %.3g at t = %.6g s (%s)\n",
                   constraint_drift, drift_time, drift_constraint.c_str());

@@ -18,6 +18,7 @@ struct RunStats {
   // The run loop's own counts.
   long events = 0;              // relation crossings found by root finding
   long event_exchanges = 0;     // exchanges at events (InputExchange::exchange_at_events)
+  long when_fired = 0;          // `when` blocks whose actions ran
   long restarts = 0;            // re-initialisations after events and input changes
   long outputs = 0;
   // Index reduction's leftover constraints at the output times: the largest |residual|.

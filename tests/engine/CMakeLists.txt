@@ -56,6 +56,7 @@ gtest_discover_tests(test_engine_plot_layout DISCOVERY_TIMEOUT 60
 # whole runs, against closed forms.
 add_executable(test_engine_language
   test_language_tables.cpp
+  test_language_events.cpp
 )
 target_link_libraries(test_engine_language PRIVATE bondsim_graph bondsim_solve GTest::gtest_main)
 target_compile_definitions(test_engine_language PRIVATE
