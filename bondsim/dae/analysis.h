@@ -68,6 +68,8 @@ struct IndexOneDae {
   std::vector<Hold> holds;               // values over slot leaves
   std::vector<When> whens;               // over slot leaves; a reinit's target is the
                                          // Var leaf of a differential slot
+  std::vector<Equation> initial_equations;  // over slot leaves
+  std::optional<SourceLoc> steady_start;
   std::optional<IpcSpec> ipc;            // sends over slot leaves
   RunDefaults defaults;
   std::vector<std::string> parameters;

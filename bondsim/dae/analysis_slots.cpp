@@ -169,6 +169,9 @@ void map_outputs(const System& sys, const ExplicitStage& ex, const IndexReductio
     }
     out.whens.push_back(std::move(m));
   }
+  for (const Equation& e : sys.initial_equations)
+    out.initial_equations.push_back({to_slots(e.residual, e.where, "an initial equation"), e.origin, e.where});
+  out.steady_start = sys.steady_start;
 }
 
 }  // namespace bondsim::dae::analysis

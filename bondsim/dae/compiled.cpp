@@ -122,6 +122,9 @@ CompiledDae::CompiledDae(IndexOneDae dae) : dae_(std::move(dae)) {
   }
   when_conditions_ = Tape(pool, conditions, modes_);
   when_actions_ = Tape(pool, actions, modes_);
+  std::vector<ExprId> initial;
+  for (const Equation& e : dae_.initial_equations) initial.push_back(e.residual);
+  initial_equations_ = Tape(pool, initial, modes_);
 
   // Constraints and their Jacobian with respect to the differential unknowns.
   std::vector<std::int64_t> state_index(n, -1);

@@ -63,6 +63,7 @@ class CompiledDae {
   // The whens' conditions (over the modes) and their actions' values, in order.
   const Tape& when_conditions() const { return when_conditions_; }
   const Tape& when_actions() const { return when_actions_; }
+  const Tape& initial_equations() const { return initial_equations_; }  // IndexOneDae's, in order
 
   // Differential unknowns (IDA id 1), as slot indices.
   const std::vector<std::uint32_t>& states() const { return states_; }
@@ -77,7 +78,7 @@ class CompiledDae {
   std::vector<std::int64_t> col_start_;
   std::vector<EventRelation> relations_;
   ModeMap modes_;
-  Tape roots_, truth_, outputs_, sends_, holds_, when_conditions_, when_actions_;
+  Tape roots_, truth_, outputs_, sends_, holds_, when_conditions_, when_actions_, initial_equations_;
   std::vector<std::uint32_t> states_;
   Tape constraints_, constraint_jacobian_;
   std::vector<ConstraintEntry> constraint_entries_;

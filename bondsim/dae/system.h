@@ -119,6 +119,10 @@ struct System {
   std::vector<Input> inputs;
   std::vector<Hold> holds;
   std::vector<When> whens;       // event actions; discrete variables are among the inputs
+  // Conditions at the start only (`initial equation`); each frees the fixed start values
+  // of the states it reads.  steady_start: every state's derivative is 0 at the start.
+  std::vector<Equation> initial_equations;
+  std::optional<SourceLoc> steady_start;
   std::vector<Annotation> annotations;
   std::optional<IpcSpec> ipc;
   RunDefaults defaults;

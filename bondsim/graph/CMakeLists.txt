@@ -11,6 +11,7 @@ add_library(bondsim_graph
   graphviz.cpp
   instantiate.cpp
   load_model.cpp
+  named_bonds.cpp
   ports.cpp
   tables.cpp
   value.cpp

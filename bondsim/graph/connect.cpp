@@ -238,6 +238,7 @@ void Elaborator::connect(Instance& inst, const Stmt& s) {
     edges_.push_back(e);
     attach(id, tail, true);
     attach(id, head, false);
+    if (!s.name.empty()) inst.symbols.at(s.name).node = id;
   }
 }
 

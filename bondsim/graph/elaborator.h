@@ -109,11 +109,11 @@ struct NetBond {
 };
 
 struct Symbol {
-  enum class Kind { Parameter, Node, Child, Port, Input, Signal, Variable, Receive, Hold };
+  enum class Kind { Parameter, Node, Child, Port, Input, Signal, Variable, Receive, Hold, Bond };
   Kind kind = Kind::Parameter;
   SourceLoc loc;
   Value value;                       // Parameter, Variable, Receive, Hold
-  int node = -1;                     // Node, Port
+  int node = -1;                     // Node, Port; Bond: the edge (-1 before connect)
   Instance* child = nullptr;         // Child
   const Stmt* stmt = nullptr;        // Signal, Input (declaration), Variable, Hold
   const Expr* bound = nullptr;       // Input: the argument bound at instantiation
@@ -138,7 +138,7 @@ struct Instance {
 
 // A reference to something named in an expression or a bond.
 struct Ref {
-  enum class Kind { Value, Instance, Node, Slot, Port };
+  enum class Kind { Value, Instance, Node, Slot, Port, Bond };
   Kind kind = Kind::Value;
   Value value;
   Instance* inst = nullptr;
@@ -213,9 +213,13 @@ class Elaborator {
   Value registry_call(const Expr& e, Instance& scope);
   // tables.cpp
   Value table_call(const Expr& e, Instance& scope);
+  // named_bonds.cpp
+  void declare_named_bond(Instance& inst, const Stmt& s);
+  Value named_bond_value(int edge, const std::string& field, const std::string& text, const SourceLoc& loc);
   // when.cpp
   void declare_discrete(Instance& inst, const Stmt& s);
   void when_block(Instance& inst, const Stmt& s);
+  void initial_statement(Instance& inst, const Stmt& s);
 
  public:
   // equations.cpp (public for the element-equation helpers)

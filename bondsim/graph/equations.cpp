@@ -199,14 +199,17 @@ void Elaborator::statement_equations(Instance& inst) {
       }
       case StmtKind::Output: {
         const Value v = eval(*s.value, inst);
-        const std::string column = inst.sub(s.name);
-        if (!v.is_scalar())
-          throw SourceError(lang::first_loc(*s.value), "found " + shape_text(v) + " for result column " + column +
-                                             ", expected a scalar (one output per column, e.g. " + s.name + "_x)");
-        if (column == "t_s" || !columns_.insert(column).second)
-          throw SourceError(s.name_loc, "found a second result column " + column + ", expected unique column names" +
-                                           (column == "t_s" ? " (t_s is the time column)" : ""));
-        sys_.outputs.push_back({column, v.e[0], s.name_loc});
+        if (v.is_string)
+          throw SourceError(lang::first_loc(*s.value), "found a string for result column " + inst.sub(s.name) +
+                                                           ", expected a number, vector or matrix");
+        // A vector or matrix gives one column per element: NAME[i], NAME[i,j].
+        for (std::size_t k = 0; k < v.e.size(); ++k) {
+          const std::string column = inst.sub(s.name) + element_name(k, v.rows, v.cols);
+          if (column == "t_s" || !columns_.insert(column).second)
+            throw SourceError(s.name_loc, "found a second result column " + column + ", expected unique column names" +
+                                             (column == "t_s" ? " (t_s is the time column)" : ""));
+          sys_.outputs.push_back({column, v.e[k], s.name_loc});
+        }
         break;
       }
       case StmtKind::Signal:
@@ -218,6 +221,8 @@ void Elaborator::statement_equations(Instance& inst) {
       case StmtKind::Ipc: ipc_block(inst, s); break;
       case StmtKind::Hold: hold_value(inst, s); break;
       case StmtKind::When: when_block(inst, s); break;
+      case StmtKind::InitialEquation:
+      case StmtKind::Steady: initial_statement(inst, s); break;
       default: break;
     }
   }

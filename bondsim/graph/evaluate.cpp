@@ -151,6 +151,10 @@ Ref Elaborator::lookup(Instance& scope, const std::string& name, const SourceLoc
       r.kind = Ref::Kind::Instance;
       r.inst = sym.child;
       return r;
+    case Symbol::Kind::Bond:
+      r.kind = Ref::Kind::Bond;
+      r.node = sym.node;
+      return r;
   }
   throw std::logic_error("lookup: unknown symbol kind");
 }
@@ -188,6 +192,10 @@ Ref Elaborator::member(const Ref& r, const std::string& field, const SourceLoc& 
       if (field == "f") { sensor("flow"); out.value = port_f(r.node, r.slot); return out; }
       throw SourceError(loc, "found member '" + field + "' of port " + r.text + ", expected e or f");
     }
+    case Ref::Kind::Bond:
+      sensor(field == "e" ? "effort" : "flow");
+      out.value = named_bond_value(r.node, field, r.text, loc);
+      return out;
     case Ref::Kind::Node: break;
   }
   const RawNode& n = nodes_[static_cast<std::size_t>(r.node)];
@@ -236,6 +244,9 @@ Value Elaborator::to_value(const Ref& r, const SourceLoc& loc) {
     case Ref::Kind::Port:
     case Ref::Kind::Slot:
       throw SourceError(loc, "found port '" + r.text + "' where a value is expected, expected " + r.text +
+                                ".e or " + r.text + ".f");
+    case Ref::Kind::Bond:
+      throw SourceError(loc, "found bond '" + r.text + "' where a value is expected, expected " + r.text +
                                 ".e or " + r.text + ".f");
     case Ref::Kind::Node: {
       const RawNode& n = nodes_[static_cast<std::size_t>(r.node)];

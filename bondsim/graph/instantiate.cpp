@@ -309,6 +309,9 @@ void Elaborator::declare(Instance& inst, const Stmt& s) {
     case StmtKind::Discrete:
       declare_discrete(inst, s);
       return;
+    case StmtKind::Bond:
+      if (!s.name.empty()) declare_named_bond(inst, s);
+      return;
     case StmtKind::Instance: {
       if (s.type == "0" || s.type == "1") {
         declare_element(inst, s, s.type == "0" ? Kind::Zero : Kind::One);

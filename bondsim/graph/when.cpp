@@ -109,4 +109,24 @@ void Elaborator::when_block(Instance& inst, const Stmt& s) {
   sys_.whens.push_back(std::move(w));
 }
 
+void Elaborator::initial_statement(Instance& inst, const Stmt& s) {
+  if (s.kind == StmtKind::Steady) {
+    if (inst.parent)
+      throw SourceError(s.loc, "found 'initial steady' in component " + inst.type +
+                                   ", expected it only in the model (it concerns every state)");
+    if (sys_.steady_start)
+      throw SourceError(s.loc, "found a second 'initial steady', expected one",
+                        {"first at " + format_location(*sys_.steady_start)});
+    sys_.steady_start = s.loc;
+    return;
+  }
+  const Value lhs = eval(*s.lhs, inst);
+  const Value rhs = eval(*s.value, inst);
+  const std::size_t first = sys_.eqs.size();
+  add_equation(lhs, rhs, (inst.path.empty() ? inst.type : inst.path) + ": initial equation", s.loc);
+  // add_equation appends to the model's equations: move them to the initial ones.
+  for (std::size_t i = first; i < sys_.eqs.size(); ++i) sys_.initial_equations.push_back(sys_.eqs[i]);
+  sys_.eqs.resize(first);
+}
+
 }  // namespace bondsim::graph::detail

@@ -87,6 +87,8 @@ enum class StmtKind {
   When,       // when value { body }              body: Reinit and Assign actions
   Reinit,     // reinit(lhs, value);              (in a when) a state set at the event
   Assign,     // name = value;                    (in a when) a discrete variable set
+  InitialEquation,  // initial equation lhs = value;  holds at the start only
+  Steady,           // initial steady;                every state's derivative 0 at the start
 };
 
 struct Stmt {

@@ -37,9 +37,9 @@ std::string BondEnd::text() const {
 
 namespace {
 
-constexpr std::array<std::string_view, 18> kStatementWords = {
+constexpr std::array<std::string_view, 19> kStatementWords = {
     "parameter", "port", "input", "signal", "hold", "variable", "state", "equation", "output",
-    "bond", "annotate", "ipc", "run", "import", "component", "model", "discrete", "when"};
+    "bond", "annotate", "ipc", "run", "import", "component", "model", "discrete", "when", "initial"};
 
 class Parser {
  public:
@@ -153,6 +153,7 @@ class Parser {
     if (w == "run") return run();
     if (w == "discrete") return discrete();
     if (w == "when") return when();
+    if (w == "initial") return initial();
     if (w == "import" || w == "component" || w == "model")
       fail(t, "a statement; '" + w + "' is only allowed at the top level of a file");
     return instance();
@@ -219,6 +220,27 @@ class Parser {
     declared_name(s, "a held value's name");
     optional_shape(s);
     expect(Tok::Assign, "'=' and the expression to hold");
+    s.value = expr();
+    semicolon();
+    return s;
+  }
+
+  // initial equation LHS = RHS;  or  initial steady;
+  Stmt initial() {
+    const Token& kw = next();
+    Stmt s;
+    s.loc = kw.loc;
+    if (is_word("steady")) {
+      next();
+      s.kind = StmtKind::Steady;
+      semicolon();
+      return s;
+    }
+    if (!is_word("equation")) fail(peek(), "'equation' or 'steady' after 'initial'");
+    next();
+    s.kind = StmtKind::InitialEquation;
+    s.lhs = expr();
+    expect(Tok::Assign, "'=' between the two sides of the equation");
     s.value = expr();
     semicolon();
     return s;
@@ -309,6 +331,10 @@ class Parser {
 
   Stmt bond() {
     Stmt s = begin(StmtKind::Bond);
+    if (at(Tok::Ident) && peek(1).kind == Tok::Colon) {  // a named bond: `bond NAME: a -> b;`
+      declared_name(s, "a bond name");
+      next();
+    }
     s.chain.push_back(bond_end());
     do {
       if (!at(Tok::Arrow) && !at(Tok::BackArrow)) fail(peek(), "'->' or '<-' (the power direction)");
@@ -316,6 +342,9 @@ class Parser {
       s.forward.push_back(next().kind == Tok::Arrow);
       s.chain.push_back(bond_end());
     } while (at(Tok::Arrow) || at(Tok::BackArrow));
+    if (!s.name.empty() && s.chain.size() > 2)
+      throw SourceError(s.arrow_locs[1], "found a second arrow in named bond " + s.name +
+                                             ", expected one bond (a name names one bond)");
     semicolon();
     return s;
   }

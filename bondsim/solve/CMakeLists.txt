@@ -7,6 +7,7 @@ add_library(bondsim_solve
   ida_integrator.cpp
   output_clock.cpp
   event_actions.cpp
+  initial_conditions.cpp
   simulator.cpp
 )
 target_include_directories(bondsim_solve PUBLIC ${PROJECT_SOURCE_DIR})

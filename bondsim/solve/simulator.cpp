@@ -8,6 +8,7 @@
 
 #include "bondsim/solve/event_actions.h"
 #include "bondsim/solve/ida_integrator.h"
+#include "bondsim/solve/initial_conditions.h"
 #include "bondsim/solve/output_clock.h"
 #include "bondsim/solve/projection.h"
 #include "bondsim/solve/step_polynomial.h"
@@ -41,6 +42,7 @@ struct Simulator::Impl {
   std::unique_ptr<IdaIntegrator> ida;
   ConstraintProjection projection;
   EventActions actions;
+  InitialConditions initial_conditions;
   dae::TapeWorkspace output_workspace, send_workspace, truth_workspace, hold_workspace;
   std::vector<double> outputs, sends;
   std::vector<double> y_plain, yp_plain;  // n == 0 or before IDA exists
@@ -53,6 +55,7 @@ struct Simulator::Impl {
         opt(std::move(o)),
         projection(m),
         actions(m),
+        initial_conditions(m),
         output_workspace(m.outputs()),
         send_workspace(m.sends()),
         truth_workspace(m.truth()),
@@ -276,6 +279,11 @@ struct Simulator::Impl {
         throw RunFailure{"bad time grid: need output interval > 0 and t_end >= t_start"};
       for (std::size_t i = 0; i < model.size(); ++i) y()[i] = model.dae().unknowns[i].start;
       modes = truth(t0);
+      if (initial_conditions.active()) {
+        const std::string failed = initial_conditions.solve(t0, y(), yp(), inputs.data(), modes.data());
+        if (!failed.empty()) throw RunFailure{failed};
+        modes = truth(t0);
+      }
       const double tout1 = t0 + std::min(dt, std::max(opt.t_end - t0, dt));
       restart(t0, tout1, true, {});
       if (exchange ? do_exchange(t0, y(), yp()) : take_holds(t0, y(), yp())) restart(t0, tout1, false, {});

@@ -57,6 +57,8 @@ gtest_discover_tests(test_engine_plot_layout DISCOVERY_TIMEOUT 60
 add_executable(test_engine_language
   test_language_tables.cpp
   test_language_events.cpp
+  test_language_initial.cpp
+  test_language_bonds.cpp
 )
 target_link_libraries(test_engine_language PRIVATE bondsim_graph bondsim_solve GTest::gtest_main)
 target_compile_definitions(test_engine_language PRIVATE

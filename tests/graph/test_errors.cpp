@@ -130,9 +130,9 @@ model m {
   parameter v = [1, 2, 3];
   output y = v[4] * t;
 })", 3, 16, "found vector index 4 into a 3-vector, expected 1..3"},
-    {"OutputNotScalar", R"(model m {
-  output tip_mm = [1, 2, 3] * t;
-})", 2, 19, "found a 3-vector for result column tip_mm, expected a scalar"},
+    {"OutputString", R"(model m {
+  output tip_mm = "abc";
+})", 2, 19, "found a string for result column tip_mm, expected a number, vector or matrix"},
     {"DuplicateColumn", R"(model m {
   output a = t;
   output a = 2 * t;
