@@ -65,3 +65,14 @@ target_compile_definitions(test_engine_language PRIVATE
   BONDSIM_ENGINE_MODELS="${CMAKE_CURRENT_SOURCE_DIR}/models")
 bondsim_defaults(test_engine_language)
 gtest_discover_tests(test_engine_language DISCOVERY_TIMEOUT 60)
+
+# `bondsim sweep`, run as a child process.
+add_executable(test_engine_sweep test_sweep_cli.cpp)
+target_link_libraries(test_engine_sweep PRIVATE GTest::gtest_main)
+target_include_directories(test_engine_sweep PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_engine_sweep PRIVATE
+  BONDSIM_ENGINE_MODELS="${CMAKE_CURRENT_SOURCE_DIR}/models"
+  BONDSIM_EXE="$<TARGET_FILE:bondsim>")
+add_dependencies(test_engine_sweep bondsim)
+bondsim_defaults(test_engine_sweep)
+gtest_discover_tests(test_engine_sweep DISCOVERY_TIMEOUT 60)
