@@ -2,6 +2,7 @@
 add_library(bondsim_graph
   builtins.cpp
   connect.cpp
+  csv_data.cpp
   domains.cpp
   element_args.cpp
   equations.cpp
@@ -10,8 +11,11 @@ add_library(bondsim_graph
   graphviz.cpp
   instantiate.cpp
   load_model.cpp
+  named_bonds.cpp
   ports.cpp
+  tables.cpp
   value.cpp
+  when.cpp
 )
 target_include_directories(bondsim_graph PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bondsim_graph PUBLIC bondsim_lang bondsim_dae)

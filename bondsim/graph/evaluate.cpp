@@ -135,7 +135,10 @@ Ref Elaborator::lookup(Instance& scope, const std::string& name, const SourceLoc
       r.value = sym.value;
       return r;
     case Symbol::Kind::Hold:
-      if (const_mode_) throw NotConstant{loc, "held value " + scope.sub(name)};
+      if (const_mode_)
+        throw NotConstant{loc, (sym.stmt && sym.stmt->kind == lang::StmtKind::Discrete ? "discrete variable "
+                                                                                         : "held value ") +
+                                   scope.sub(name)};
       r.value = sym.value;
       return r;
     case Symbol::Kind::Signal:
@@ -155,6 +158,10 @@ Ref Elaborator::lookup(Instance& scope, const std::string& name, const SourceLoc
     case Symbol::Kind::Child:
       r.kind = Ref::Kind::Instance;
       r.inst = sym.child;
+      return r;
+    case Symbol::Kind::Bond:
+      r.kind = Ref::Kind::Bond;
+      r.node = sym.node;
       return r;
   }
   throw std::logic_error("lookup: unknown symbol kind");
@@ -193,6 +200,10 @@ Ref Elaborator::member(const Ref& r, const std::string& field, const SourceLoc& 
       if (field == "f") { sensor("flow"); out.value = port_f(r.node, r.slot); return out; }
       throw SourceError(loc, "found member '" + field + "' of port " + r.text + ", expected e or f");
     }
+    case Ref::Kind::Bond:
+      sensor(field == "e" ? "effort" : "flow");
+      out.value = named_bond_value(r.node, field, r.text, loc);
+      return out;
     case Ref::Kind::Node: break;
   }
   const RawNode& n = nodes_[static_cast<std::size_t>(r.node)];
@@ -241,6 +252,9 @@ Value Elaborator::to_value(const Ref& r, const SourceLoc& loc) {
     case Ref::Kind::Port:
     case Ref::Kind::Slot:
       throw SourceError(loc, "found port '" + r.text + "' where a value is expected, expected " + r.text +
+                                ".e or " + r.text + ".f");
+    case Ref::Kind::Bond:
+      throw SourceError(loc, "found bond '" + r.text + "' where a value is expected, expected " + r.text +
                                 ".e or " + r.text + ".f");
     case Ref::Kind::Node: {
       const RawNode& n = nodes_[static_cast<std::size_t>(r.node)];

@@ -37,9 +37,9 @@ std::string BondEnd::text() const {
 
 namespace {
 
-constexpr std::array<std::string_view, 16> kStatementWords = {
+constexpr std::array<std::string_view, 19> kStatementWords = {
     "parameter", "port", "input", "signal", "hold", "variable", "state", "equation", "output",
-    "bond", "annotate", "ipc", "run", "import", "component", "model"};
+    "bond", "annotate", "ipc", "run", "import", "component", "model", "discrete", "when", "initial"};
 
 class Parser {
  public:
@@ -164,6 +164,9 @@ class Parser {
     if (w == "annotate") return annotate();
     if (w == "ipc") return ipc();
     if (w == "run") return run();
+    if (w == "discrete") return discrete();
+    if (w == "when") return when();
+    if (w == "initial") return initial();
     if (w == "import" || w == "component" || w == "model")
       fail(t, "a statement; '" + w + "' is only allowed at the top level of a file");
     return instance();
@@ -235,6 +238,68 @@ class Parser {
     return s;
   }
 
+  // initial equation LHS = RHS;  or  initial steady;
+  Stmt initial() {
+    const Token& kw = next();
+    Stmt s;
+    s.loc = kw.loc;
+    if (is_word("steady")) {
+      next();
+      s.kind = StmtKind::Steady;
+      semicolon();
+      return s;
+    }
+    if (!is_word("equation")) fail(peek(), "'equation' or 'steady' after 'initial'");
+    next();
+    s.kind = StmtKind::InitialEquation;
+    s.lhs = expr();
+    expect(Tok::Assign, "'=' between the two sides of the equation");
+    s.value = expr();
+    semicolon();
+    return s;
+  }
+
+  Stmt discrete() {
+    Stmt s = begin(StmtKind::Discrete);
+    declared_name(s, "a discrete variable's name");
+    optional_shape(s);
+    expect(Tok::Assign, "'=' and the discrete variable's initial value");
+    s.value = expr();
+    semicolon();
+    return s;
+  }
+
+  // when RELATION { reinit(x, expr); d = expr; ... }
+  Stmt when() {
+    Stmt s = begin(StmtKind::When);
+    s.value = expr();
+    expect(Tok::LBrace, "'{' to open the actions of 'when'");
+    while (!accept(Tok::RBrace)) {
+      Stmt a;
+      a.loc = peek().loc;
+      if (is_word("reinit") && peek(1).kind == Tok::LParen) {
+        a.kind = StmtKind::Reinit;
+        next();
+        next();
+        a.lhs = expr();
+        expect(Tok::Comma, "',' and the new value in reinit(state, value)");
+        a.value = expr();
+        expect(Tok::RParen, "')' to close reinit(state, value)");
+      } else if (at(Tok::Ident) && peek(1).kind == Tok::Assign) {
+        a.kind = StmtKind::Assign;
+        declared_name(a, "a discrete variable");
+        next();
+        a.value = expr();
+      } else {
+        fail(peek(), "an action ('reinit(state, value);' or 'discrete = value;') or '}'");
+      }
+      semicolon();
+      s.body.push_back(std::move(a));
+    }
+    accept(Tok::Semicolon);  // a block needs no ';' after its '}'
+    return s;
+  }
+
   Stmt named_value(StmtKind k) {
     Stmt s = begin(k);
     declared_name(s, k == StmtKind::Output ? "a result column name" : "a signal name");
@@ -279,6 +344,10 @@ class Parser {
 
   Stmt bond() {
     Stmt s = begin(StmtKind::Bond);
+    if (at(Tok::Ident) && peek(1).kind == Tok::Colon) {  // a named bond: `bond NAME: a -> b;`
+      declared_name(s, "a bond name");
+      next();
+    }
     s.chain.push_back(bond_end());
     do {
       if (!at(Tok::Arrow) && !at(Tok::BackArrow)) fail(peek(), "'->' or '<-' (the power direction)");
@@ -286,6 +355,9 @@ class Parser {
       s.forward.push_back(next().kind == Tok::Arrow);
       s.chain.push_back(bond_end());
     } while (at(Tok::Arrow) || at(Tok::BackArrow));
+    if (!s.name.empty() && s.chain.size() > 2)
+      throw SourceError(s.arrow_locs[1], "found a second arrow in named bond " + s.name +
+                                             ", expected one bond (a name names one bond)");
     semicolon();
     return s;
   }

@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <limits>
 
+#include "bondsim/solve/event_actions.h"
 #include "bondsim/solve/ida_integrator.h"
+#include "bondsim/solve/initial_conditions.h"
 #include "bondsim/solve/output_clock.h"
 #include "bondsim/solve/projection.h"
 #include "bondsim/solve/step_polynomial.h"
@@ -39,6 +41,8 @@ struct Simulator::Impl {
   std::vector<double> inputs, modes;
   std::unique_ptr<IdaIntegrator> ida;
   ConstraintProjection projection;
+  EventActions actions;
+  InitialConditions initial_conditions;
   dae::TapeWorkspace output_workspace, send_workspace, truth_workspace, hold_workspace, root_workspace;
   std::vector<double> outputs, sends;
   std::vector<double> y_plain, yp_plain;  // n == 0 or before IDA exists
@@ -51,6 +55,8 @@ struct Simulator::Impl {
       : model(m),
         opt(std::move(o)),
         projection(m),
+        actions(m),
+        initial_conditions(m),
         output_workspace(m.outputs()),
         send_workspace(m.sends()),
         truth_workspace(m.truth()),
@@ -383,6 +389,7 @@ struct Simulator::Impl {
   // Returns the relations whose modes were set from their crossing.
   std::vector<bool> handle_roots(double t, double tout1) {
     const std::vector<int> found = ida->roots_found();
+    const std::vector<double> conditions_before = actions.conditions(at(t));
     const std::vector<double> before = modes;
     std::vector<bool> exempt(found.size(), false);
     for (std::size_t k = 0; k < found.size(); ++k) {
@@ -391,6 +398,7 @@ struct Simulator::Impl {
       modes[k] = found[k] > 0 ? 1.0 : 0.0;
       exempt[k] = true;
     }
+    stats.when_fired += static_cast<long>(actions.fire(conditions_before, at(t), y(), inputs.data()));
     ida->add_counters(stats);
     restart(t, tout1, false, exempt);
     for (std::size_t k = 0; k < found.size(); ++k) {
@@ -428,6 +436,11 @@ struct Simulator::Impl {
         throw RunFailure{"bad time grid: need output interval > 0 and t_end >= t_start"};
       for (std::size_t i = 0; i < model.size(); ++i) y()[i] = model.dae().unknowns[i].start;
       modes = truth(t0);
+      if (initial_conditions.active()) {
+        const std::string failed = initial_conditions.solve(t0, y(), yp(), inputs.data(), modes.data());
+        if (!failed.empty()) throw RunFailure{failed};
+        modes = truth(t0);
+      }
       const double tout1 = t0 + std::min(dt, std::max(opt.t_end - t0, dt));
       restart(t0, tout1, true, {});
       if (exchange ? do_exchange(t0, y(), yp()) : take_holds(t0, y(), yp())) restart(t0, tout1, false, {});

@@ -54,3 +54,28 @@ target_include_directories(test_engine_plot_layout PRIVATE ${PROJECT_SOURCE_DIR}
 bondsim_defaults(test_engine_plot_layout)
 gtest_discover_tests(test_engine_plot_layout DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+
+# The language's tables, event actions, initial equations, arrays and named bonds in
+# whole runs, against closed forms.
+add_executable(test_engine_language
+  test_language_tables.cpp
+  test_language_events.cpp
+  test_language_initial.cpp
+  test_language_bonds.cpp
+)
+target_link_libraries(test_engine_language PRIVATE bondsim_graph bondsim_solve GTest::gtest_main)
+target_compile_definitions(test_engine_language PRIVATE
+  BONDSIM_ENGINE_MODELS="${CMAKE_CURRENT_SOURCE_DIR}/models")
+bondsim_defaults(test_engine_language)
+gtest_discover_tests(test_engine_language DISCOVERY_TIMEOUT 60)
+
+# `bondsim sweep`, run as a child process.
+add_executable(test_engine_sweep test_sweep_cli.cpp)
+target_link_libraries(test_engine_sweep PRIVATE GTest::gtest_main)
+target_include_directories(test_engine_sweep PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_engine_sweep PRIVATE
+  BONDSIM_ENGINE_MODELS="${CMAKE_CURRENT_SOURCE_DIR}/models"
+  BONDSIM_EXE="$<TARGET_FILE:bondsim>")
+add_dependencies(test_engine_sweep bondsim)
+bondsim_defaults(test_engine_sweep)
+gtest_discover_tests(test_engine_sweep DISCOVERY_TIMEOUT 60)
