@@ -46,6 +46,9 @@ struct Input {
   std::string name;           // e.g. "Point1_x_mm"
   double initial = 0.0;
   SourceLoc where;
+  // A model-level `input NAME;`: set by whoever runs the model (an FMU's importer), not
+  // by the ipc block or a held value.
+  bool external = false;
 };
 
 // A held value (`hold NAME = EXPR;`): the input `input` takes the value of `value` at the

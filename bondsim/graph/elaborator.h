@@ -108,7 +108,7 @@ struct NetBond {
 };
 
 struct Symbol {
-  enum class Kind { Parameter, Node, Child, Port, Input, Signal, Variable, Receive, Hold };
+  enum class Kind { Parameter, Node, Child, Port, Input, Signal, Variable, Receive, Hold, ModelInput };
   Kind kind = Kind::Parameter;
   SourceLoc loc;
   Value value;                       // Parameter, Variable, Receive, Hold
@@ -171,6 +171,7 @@ class Elaborator {
   void declare_variable(Instance& inst, const Stmt& s);
   void declare_receives(Instance& inst, const Stmt& s);
   void declare_hold(Instance& inst, const Stmt& s);
+  void declare_model_input(Instance& inst, const Stmt& s);
   void hold_value(Instance& inst, const Stmt& s);
   void constant_element_args(RawNode& n);
   void apply_arg_dims(int node, const std::string& arg, const Value& v);

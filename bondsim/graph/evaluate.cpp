@@ -126,6 +126,10 @@ Ref Elaborator::lookup(Instance& scope, const std::string& name, const SourceLoc
       if (const_mode_) throw NotConstant{loc, "received signal " + name};
       r.value = sym.value;
       return r;
+    case Symbol::Kind::ModelInput:
+      if (const_mode_) throw NotConstant{loc, "input " + name + " of the model"};
+      r.value = sym.value;
+      return r;
     case Symbol::Kind::Hold:
       if (const_mode_) throw NotConstant{loc, "held value " + scope.sub(name)};
       r.value = sym.value;

@@ -229,6 +229,10 @@ void Elaborator::bind_arguments(Instance& inst, const Stmt* decl) {
   }
   for (const Stmt& s : def.body) {
     if (s.kind != StmtKind::Input) continue;
+    if (!inst.parent) {
+      declare_model_input(inst, s);
+      continue;
+    }
     Symbol sym;
     sym.kind = Symbol::Kind::Input;
     sym.loc = s.name_loc;
@@ -237,12 +241,9 @@ void Elaborator::bind_arguments(Instance& inst, const Stmt* decl) {
       sym.bound = it->second->value.get();
       sym.bound_scope = inst.parent;
     } else if (!s.value) {
-      throw SourceError(decl ? decl->name_loc : s.name_loc,
-                       decl ? "found no value for input '" + s.name + "' of " + inst.path +
-                                  " (component " + def.name + "), expected an argument " +
-                                  s.name + " = ..."
-                            : "found input '" + s.name + "' without a default in model " +
-                                  def.name + ", expected a default value (or use ipc receive)");
+      throw SourceError(decl->name_loc, "found no value for input '" + s.name + "' of " + inst.path +
+                                           " (component " + def.name + "), expected an argument " +
+                                           s.name + " = ...");
     }
     declare_symbol(inst, s.name, std::move(sym));
   }
@@ -503,6 +504,27 @@ void Elaborator::declare_receives(Instance& inst, const Stmt& s) {
     // The signals hold 0 until the first reply, as a receive without an initial value.
     for (std::string_view suffix : dae::kContactSignalSuffixes) declare(c.name + std::string(suffix), c.loc, 0.0);
   }
+}
+
+// A model's own `input NAME (= START)?;` is an external input: a piecewise-constant
+// signal that whoever runs the model sets between steps (an FMU's importer), holding its
+// constant start value (0 without one) until then.
+void Elaborator::declare_model_input(Instance& inst, const Stmt& s) {
+  if (!s.shape.empty())
+    throw SourceError(s.name_loc, "found a shape for input " + s.name + " of model " + inst.type +
+                                     ", expected a scalar input (one input statement per signal)");
+  dae::Input in;
+  in.name = s.name;
+  in.where = s.name_loc;
+  in.external = true;
+  if (s.value) in.initial = eval_number(*s.value, inst, "the start value of input " + s.name);
+  const auto idx = static_cast<std::uint32_t>(sys_.inputs.size());
+  sys_.inputs.push_back(std::move(in));
+  Symbol sym;
+  sym.kind = Symbol::Kind::ModelInput;
+  sym.loc = s.name_loc;
+  sym.value = Value::scalar(sys_.pool.input(idx));
+  declare_symbol(inst, s.name, std::move(sym));
 }
 
 // A held value is a block of inputs (named as variables are: `c.point[2]`) that the

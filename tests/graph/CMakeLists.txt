@@ -1,5 +1,5 @@
 # Elaboration tests: syntax tree -> bond graph -> System.
-foreach(name scalar_elements components vectors errors functions time_derivative annotations ipc graphviz domains)
+foreach(name scalar_elements components vectors errors functions time_derivative annotations ipc model_inputs graphviz domains)
   add_executable(test_graph_${name} test_${name}.cpp)
   target_link_libraries(test_graph_${name} PRIVATE bondsim_graph GTest::gtest_main)
   target_include_directories(test_graph_${name} PRIVATE ${PROJECT_SOURCE_DIR})
