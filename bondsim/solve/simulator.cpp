@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 #include "bondsim/solve/ida_integrator.h"
 #include "bondsim/solve/output_clock.h"
@@ -376,8 +377,142 @@ struct Simulator::Impl {
   }
 };
 
+// Stepwise use (Simulator::start, advance_to): the state at the caller's time `now_t`
+// (now_y, now_yp), and where IDA is (ida_t, the end of its last step, whose interpolant
+// is `poly` while has_poly holds).
+struct Simulator::Stepping {
+  double now_t = 0.0, ida_t = 0.0;
+  std::vector<double> now_y, now_yp;
+  bool started = false;
+  bool has_poly = false;
+  bool ends_at_root = false;  // the last step ended at a root not yet handled
+  bool restart_pending = false;
+  int events_here = 0;
+  double last_event_t = -std::numeric_limits<double>::infinity();
+};
+
+void Simulator::start() {
+  Impl& m = *impl_;
+  Stepping& s = *stepping_;
+  const double t0 = m.opt.t_start;
+  try {
+    if (!(m.opt.output_interval > 0.0)) throw RunFailure{"bad time grid: need output interval > 0"};
+    for (std::size_t i = 0; i < m.model.size(); ++i) m.y()[i] = m.model.dae().unknowns[i].start;
+    m.modes = m.truth(t0);
+    const double tout1 = t0 + m.opt.output_interval;
+    m.restart(t0, tout1, true, {});
+    if (m.take_holds(t0, m.y(), m.yp())) m.restart(t0, tout1, false, {});
+  } catch (const RunFailure& f) {
+    throw std::runtime_error(f.message);
+  }
+  s = Stepping{};
+  s.started = true;
+  s.now_t = s.ida_t = t0;
+  s.now_y.assign(m.y(), m.y() + m.model.size());
+  s.now_yp.assign(m.yp(), m.yp() + m.model.size());
+  stepped_outputs();
+}
+
+void Simulator::advance_to(double t) {
+  Impl& m = *impl_;
+  Stepping& s = *stepping_;
+  if (!s.started) throw std::runtime_error("advance_to before start");
+  if (!(t >= s.now_t))
+    throw std::runtime_error("found time " + fmt(t) + " s, expected a time at or after the current " +
+                             fmt(s.now_t) + " s");
+  try {
+    if (s.restart_pending && m.ida) {
+      std::copy(s.now_y.begin(), s.now_y.end(), m.y());
+      std::copy(s.now_yp.begin(), s.now_yp.end(), m.yp());
+      m.ida->add_counters(m.stats);
+      m.restart(s.now_t, t > s.now_t ? t : s.now_t + m.opt.output_interval, false, {});
+      s.ida_t = s.now_t;
+      s.has_poly = s.ends_at_root = false;
+    }
+    s.restart_pending = false;
+    while (m.ida) {
+      // t is covered by the last step (strictly before its end if that is a root: the
+      // state at a root is the one after the event, as run()'s rows show it).
+      if (s.has_poly && OutputClock::inside_step(t, s.ida_t, s.ends_at_root)) break;
+      // Just restarted at ida_t, and t is that time.
+      if (!s.has_poly && !s.ends_at_root && OutputClock::inside_step(t, s.ida_t, false)) break;
+      if (s.ends_at_root) {
+        s.events_here = (s.ida_t - s.last_event_t <= 1e-12 * (1.0 + std::fabs(s.ida_t))) ? s.events_here + 1 : 0;
+        s.last_event_t = s.ida_t;
+        if (s.events_here > 100)
+          throw RunFailure{"events chatter at t = " + fmt(s.ida_t) + " s (over 100 at one instant)"};
+        m.handle_roots(s.ida_t, t);
+        s.has_poly = s.ends_at_root = false;
+        continue;
+      }
+      if (std::isfinite(m.opt.t_end)) m.ida->set_stop_time(m.opt.t_end);
+      // tout only sets IDA's first step size after a restart (as in run(): the next time
+      // wanted), and must not be the current time.
+      const double tout = t - s.ida_t > 1e-6 * m.opt.output_interval ? t : s.ida_t + m.opt.output_interval;
+      double tret = tout;
+      const int flag = m.ida->step(tout, tret, m.held());
+      if (flag < 0) throw RunFailure{"IDA failed at t = " + fmt(tret) + " s: " + m.ida->last_error()};
+      m.ida->load_polynomial(m.poly);
+      m.measure_drift(tret);
+      s.ida_t = tret;
+      s.has_poly = true;
+      s.ends_at_root = flag == IDA_ROOT_RETURN;
+      if (flag == IDA_TSTOP_RETURN && !(tret >= t) && !OutputClock::inside_step(t, tret, false))
+        throw RunFailure{"found time " + fmt(t) + " s, expected at most the stop time " + fmt(tret) + " s"};
+    }
+  } catch (const RunFailure& f) {
+    throw std::runtime_error(f.message);
+  }
+  if (s.has_poly)
+    m.poly.eval_all(t, s.now_y.data(), s.now_yp.data());
+  else {
+    std::copy(m.y(), m.y() + m.model.size(), s.now_y.begin());
+    std::copy(m.yp(), m.yp() + m.model.size(), s.now_yp.begin());
+  }
+  s.now_t = t;
+  stepped_outputs();
+}
+
+void Simulator::stepped_outputs() {
+  Impl& m = *impl_;
+  Stepping& s = *stepping_;
+  m.output_workspace.run({s.now_t, s.now_y.data(), s.now_yp.data(), m.inputs.data(), m.modes.data()});
+  for (std::size_t i = 0; i < m.output_workspace.roots(); ++i) m.outputs[i] = m.output_workspace.root(i);
+}
+
+double Simulator::time() const { return stepping_->now_t; }
+std::span<const double> Simulator::outputs() const { return impl_->outputs; }
+std::span<double> Simulator::inputs() { return impl_->inputs; }
+void Simulator::inputs_changed() { stepping_->restart_pending = true; }
+
+Simulator::Snapshot Simulator::snapshot() const {
+  const Stepping& s = *stepping_;
+  return {s.now_t, s.now_y, s.now_yp, impl_->inputs, impl_->modes};
+}
+
+void Simulator::restore(const Snapshot& snap) {
+  Impl& m = *impl_;
+  Stepping& s = *stepping_;
+  if (snap.y.size() != m.model.size() || snap.yp.size() != m.model.size() ||
+      snap.inputs.size() != m.inputs.size() || snap.modes.size() != m.modes.size())
+    throw std::runtime_error("found a state snapshot of another model, expected one of " + m.model.dae().name);
+  s.started = true;
+  s.now_t = s.ida_t = snap.t;
+  s.now_y = snap.y;
+  s.now_yp = snap.yp;
+  m.inputs = snap.inputs;
+  m.modes = snap.modes;
+  s.has_poly = s.ends_at_root = false;
+  s.restart_pending = true;
+  s.events_here = 0;
+  s.last_event_t = -std::numeric_limits<double>::infinity();
+  // With nothing to integrate the outputs depend on t and the inputs only.
+  if (!m.ida) s.restart_pending = false;
+  stepped_outputs();
+}
+
 Simulator::Simulator(const dae::CompiledDae& model, SolverOptions options)
-    : impl_(std::make_unique<Impl>(model, std::move(options))) {}
+    : impl_(std::make_unique<Impl>(model, std::move(options))), stepping_(std::make_unique<Stepping>()) {}
 Simulator::~Simulator() = default;
 void Simulator::add_observer(Observer& o) { impl_->observers.push_back(&o); }
 void Simulator::set_exchange(InputExchange* x) { impl_->exchange = x; }

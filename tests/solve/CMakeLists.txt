@@ -7,6 +7,7 @@ add_executable(test_solve
   test_holds.cpp
   test_serial_kernels.cpp
   test_output_clock.cpp
+  test_stepping.cpp
 )
 target_link_libraries(test_solve PRIVATE bondsim_solve GTest::gtest_main)
 bondsim_defaults(test_solve)
