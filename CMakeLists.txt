@@ -17,6 +17,7 @@ option(BONDSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(BONDSIM_WERROR "Treat compiler warnings as errors" ON)
 option(BONDSIM_BUILD_TESTS "Build the test suite" ON)
 option(BONDSIM_BUILD_BENCH "Build the benchmarks" ON)
+option(BONDSIM_BUILD_FMU "Build the FMU library of `bondsim export fmu` (needs the FMI headers of build/python)" ON)
 # The Python with the tests' independent references (Pinocchio, scipy, FMPy), made by
 # .ci/install-python.
 set(BONDSIM_PYTHON "${CMAKE_SOURCE_DIR}/build/python/bin/python" CACHE FILEPATH
@@ -57,6 +58,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # PLplot's own CMake package file names every language binding (Tcl, Qt, ...), most of
 # which Debian ships separately, so it fails to load; its pkg-config file is sound.
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+# libzip: `bondsim export fmu` writes the FMU archive.
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 
 include(GNUInstallDirs)
 enable_testing()

@@ -2,7 +2,7 @@
 #   cmake --install build/release --prefix DIR     the programs, their data and the docs
 #   cd build/release && cpack -G DEB               bondsim_<version>_<arch>.deb (prefix /usr)
 # The layout is GNUInstallDirs':
-#   bin/bondsim, bin/bondsim-visual
+#   bin/bondsim, bin/bondsim-visual, bin/bondsim_fmu.so (the FMU library)
 #   share/bondsim/models/       the paper's models, examples/, the model library lib/, parts/
 #   share/bondsim/scripts/      the paper's scene scripts
 #   share/doc/bondsim/          README.md and docs/
@@ -10,6 +10,10 @@
 # bondsim finds bondsim-visual beside itself, so the prefix can be moved as a whole.
 set(bondsim_install_data "${CMAKE_INSTALL_DATADIR}/bondsim")
 install(TARGETS bondsim bondsim-visual RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The FMU library of `bondsim export fmu`, beside the program that copies it into FMUs.
+if(TARGET bondsim_fmu)
+  install(TARGETS bondsim_fmu LIBRARY DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 install(DIRECTORY models/ DESTINATION ${bondsim_install_data}/models)
 install(DIRECTORY scripts/ DESTINATION ${bondsim_install_data}/scripts)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -13,7 +13,12 @@ add_executable(bondsim
   cmd_plot.cpp
   cmd_graph.cpp
   cmd_info.cpp
+  cmd_export.cpp
 )
 target_link_libraries(bondsim PRIVATE bondsim_graph bondsim_dae bondsim_solve bondsim_sinks bondsim_ipc_exchange
-  bondsim_plot bondsim_multibody_builtins CLI11::CLI11)
+  bondsim_plot bondsim_multibody_builtins bondsim_fmi_model bondsim_layout PkgConfig::LIBZIP CLI11::CLI11)
+# `bondsim export fmu` copies the FMU library beside the program into each FMU.
+if(TARGET bondsim_fmu)
+  add_dependencies(bondsim bondsim_fmu)
+endif()
 bondsim_defaults(bondsim)
