@@ -13,6 +13,8 @@ add_executable(bondsim
   cmd_plot.cpp
   cmd_graph.cpp
   cmd_info.cpp
+  part_recorder.cpp
+  zip_archive.cpp
   cmd_export.cpp
 )
 target_link_libraries(bondsim PRIVATE bondsim_graph bondsim_dae bondsim_solve bondsim_sinks bondsim_ipc_exchange

@@ -7,28 +7,22 @@
 //                                   and parts/ with the part meshes its builtins read
 //   resources/lib/                  the files it imports from elsewhere (the multibody library)
 // The FMU parses and compiles the model from resources/ when it is instantiated.
-#include <zip.h>
-
 #include <cctype>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <memory>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "bondsim/cli/commands.h"
+#include "bondsim/cli/part_recorder.h"
+#include "bondsim/cli/zip_archive.h"
 #include "bondsim/dae/analysis.h"
 #include "bondsim/fmi/fmu_variables.h"
 #include "bondsim/fmi/model_description.h"
-#include "bondsim/graph/builtins.h"
 #include "bondsim/graph/load_model.h"
 #include "bondsim/lang/program.h"
-#include "bondsim/multibody/builtins_part_search.h"
 #include "diagnostics/source_error.h"
 #include "layout/install_layout.h"
 
@@ -44,42 +38,6 @@ struct ExportArgs {
   std::string out;
 };
 
-// The multibody library's builtins that read a part mesh, named by their first argument.
-constexpr const char* kPartBuiltins[] = {"mesh_volume", "mesh_com", "mesh_inertia"};
-
-// While alive, the part builtins also record the file each call finds.
-class PartRecorder {
- public:
-  PartRecorder() {
-    auto& registry = graph::builtin_registry();
-    for (const char* name : kPartBuiltins) {
-      const graph::Builtin* b = registry.find(name);
-      if (!b) continue;
-      saved_.push_back(*b);
-      graph::Builtin wrapped = *b;
-      wrapped.fn = [this, inner = b->fn](const std::vector<graph::BuiltinArg>& args, const graph::BuiltinContext& ctx) {
-        if (!args.empty() && args[0].is_string) {
-          const char* env = std::getenv("BONDSIM_PARTS");
-          const auto folders = multibody::model_part_folders(ctx.model_file, ctx.library_path, env ? env : "");
-          if (auto file = multibody::find_model_part(folders, args[0].text)) files.insert(fs::canonical(*file));
-        }
-        return inner(args, ctx);
-      };
-      registry.add(std::move(wrapped));
-    }
-  }
-  ~PartRecorder() {
-    for (auto& b : saved_) graph::builtin_registry().add(std::move(b));
-  }
-  PartRecorder(const PartRecorder&) = delete;
-  PartRecorder& operator=(const PartRecorder&) = delete;
-
-  std::set<fs::path> files;
-
- private:
-  std::vector<graph::Builtin> saved_;
-};
-
 std::string read_file(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + p.string());
@@ -87,40 +45,6 @@ std::string read_file(const fs::path& p) {
   s << in.rdbuf();
   return s.str();
 }
-
-// Archive entries (path inside the FMU -> contents), written as one zip.
-class Archive {
- public:
-  void add(const std::string& name, std::string contents) {
-    if (!entries_.emplace(name, std::move(contents)).second)
-      throw std::runtime_error("two files for " + name + " in the FMU, expected file names that differ");
-  }
-  void write(const fs::path& out) const {
-    // Written beside the target and renamed over it, so a failure leaves no half FMU.
-    const fs::path tmp = out.string() + ".partial";
-    int err = 0;
-    zip_t* z = zip_open(tmp.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &err);
-    if (!z) throw std::runtime_error("cannot create " + tmp.string() + " (libzip error " + std::to_string(err) + ")");
-    for (const auto& [name, contents] : entries_) {
-      zip_source_t* src = zip_source_buffer(z, contents.data(), contents.size(), 0);
-      if (!src || zip_file_add(z, name.c_str(), src, ZIP_FL_ENC_UTF_8) < 0) {
-        const std::string why = zip_strerror(z);
-        if (src) zip_source_free(src);
-        zip_discard(z);
-        throw std::runtime_error("cannot add " + name + " to " + tmp.string() + ": " + why);
-      }
-    }
-    if (zip_close(z) != 0) {
-      const std::string why = zip_strerror(z);
-      zip_discard(z);
-      throw std::runtime_error("cannot write " + tmp.string() + ": " + why);
-    }
-    fs::rename(tmp, out);
-  }
-
- private:
-  std::map<std::string, std::string> entries_;  // kept alive until zip_close reads them
-};
 
 bool identifier(const std::string& s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
@@ -151,7 +75,7 @@ int export_fmu(const ExportArgs& a) {
   for (const auto& w : analysed.warnings) std::cerr << "bondsim: warning: " << w << "\n";
   const lang::Program program = lang::load_program(model_file, opts.library_path);
 
-  Archive fmu;
+  ZipArchive fmu;
   const fs::path model_dir = fs::canonical(model_file).parent_path();
   const std::string model_entry = "model/" + model_file.filename().string();
   for (const auto& file : program.files) {
@@ -163,7 +87,7 @@ int export_fmu(const ExportArgs& a) {
     const bool beside = p.parent_path() == model_dir;
     fmu.add("resources/" + std::string(beside ? "model/" : "lib/") + p.filename().string(), read_file(p));
   }
-  for (const auto& part : parts.files) fmu.add("resources/model/parts/" + part.filename().string(), read_file(part));
+  for (const auto& part : parts.files()) fmu.add("resources/model/parts/" + part.filename().string(), read_file(part));
   fmu.add("resources/bondsim-model.txt", model_entry + "\n");
 
   const auto variables = fmi::fmu_variables(loaded.system);
@@ -185,7 +109,7 @@ int export_fmu(const ExportArgs& a) {
   for (const auto& v : variables)
     (v.causality == fmi::Causality::Output ? n_out : v.causality == fmi::Causality::Input ? n_in : n_par)++;
   std::cout << "bondsim: wrote " << a.out << ": " << n_out << " outputs, " << n_in << " inputs, " << n_par
-            << " parameters, " << program.files.size() << " model files, " << parts.files.size() << " parts\n";
+            << " parameters, " << program.files.size() << " model files, " << parts.files().size() << " parts\n";
   return 0;
 }
 

@@ -25,3 +25,15 @@ bondsim_fmi_test(instances check_instances.py ${engine_models}/msd_free.bgm ${wo
 bondsim_fmi_test(error_located check_errors.py ${PROJECT_SOURCE_DIR}/models/abb_irb1600 ${work}/error_located
   total_mass 0)
 bondsim_fmi_test(error_initialisation check_errors.py ${engine_models}/msd_free.bgm ${work}/error_initialisation c 1e308)
+
+# `bondsim export fmu` refusing what it cannot export, with the model's message.
+function(bondsim_export_cli name rc regex)
+  list(JOIN ARGN "|" cmd)
+  add_test(NAME fmi_export_${name}
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:bondsim>|export|fmu|${cmd}" -DEXPECT_RC=${rc}
+            "-DEXPECT_REGEX=${regex}" -P ${PROJECT_SOURCE_DIR}/tests/graph/run_cli.cmake)
+endfunction()
+bondsim_export_cli(bad_name 1 "--out: '.*bad-name.fmu', expected NAME.fmu with NAME a C identifier"
+  ${engine_models}/msd_free.bgm --out ${work}/bad-name.fmu)
+bondsim_export_cli(model_error 1 "bad_name.bgm:3:12: error: found unknown name 'vel'"
+  ${PROJECT_SOURCE_DIR}/tests/graph/models/bad_name.bgm --out ${work}/bad_name.fmu)
