@@ -3,7 +3,6 @@
 // fmi2Fatal for memory exhaustion) with its message, the model's FILE:LINE:COL where
 // there is one, sent through the importer's logger.  Model-exchange functions are absent:
 // the FMU declares co-simulation only.
-#include <cstring>
 #include <memory>
 #include <new>
 #include <stdexcept>

@@ -1,6 +1,7 @@
 #include "bondsim/fmi/fmu_instance.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <mutex>
