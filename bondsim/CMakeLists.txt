@@ -3,6 +3,7 @@
 #   dae/   System analysis, residual+Jacobian solve/  IDA integration, initialisation, events
 #   sinks/ results (CSV, IPC)                multibody/ mesh builtins, body info
 #   plot/  PNG plots of results              cli/   the `bondsim` program
+#   importers/urdf/  URDF -> model and scene (`bondsim import urdf`)
 add_subdirectory(dae)
 add_subdirectory(lang)
 add_subdirectory(graph)
@@ -10,4 +11,5 @@ add_subdirectory(multibody)
 add_subdirectory(solve)
 add_subdirectory(sinks)
 add_subdirectory(plot)
+add_subdirectory(importers/urdf)
 add_subdirectory(cli)

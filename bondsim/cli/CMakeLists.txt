@@ -13,7 +13,8 @@ add_executable(bondsim
   cmd_plot.cpp
   cmd_graph.cpp
   cmd_info.cpp
+  cmd_import.cpp
 )
 target_link_libraries(bondsim PRIVATE bondsim_graph bondsim_dae bondsim_solve bondsim_sinks bondsim_ipc_exchange
-  bondsim_plot bondsim_multibody_builtins CLI11::CLI11)
+  bondsim_plot bondsim_multibody_builtins bondsim_urdf_import CLI11::CLI11)
 bondsim_defaults(bondsim)

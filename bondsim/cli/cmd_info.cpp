@@ -1,5 +1,6 @@
 // `bondsim info MODEL [--json]`: the rigid bodies a multibody model declares (name,
-// joint, mass, centre of mass, inertia, gravity), from its rigid_body annotations.
+// joint, mass, centre of mass, inertia, gravity), from its rigid_body annotations, and
+// the joints of its joint annotations (index, URDF name, type, axis, mimic_of).
 #include <iostream>
 #include <memory>
 
@@ -7,6 +8,7 @@
 #include "bondsim/cli/model_args.h"
 #include "bondsim/graph/load_model.h"
 #include "bondsim/multibody/body_info.h"
+#include "bondsim/multibody/joint_info.h"
 
 namespace bondsim::cli {
 
@@ -15,10 +17,16 @@ namespace {
 int info_command(const ModelArgs& a, bool json) {
   const graph::LoadedModel loaded = graph::load_model(a.model, load_options(a));
   const auto bodies = multibody::rigid_bodies(loaded.system);
-  if (json)
-    std::cout << multibody::rigid_bodies_json(loaded.system.name, bodies).dump(2) << "\n";
-  else
+  // Joints (annotated by models that `bondsim import urdf` writes) beside the bodies.
+  const auto joints = multibody::joints_json(loaded.system);
+  if (json) {
+    auto out = multibody::rigid_bodies_json(loaded.system.name, bodies);
+    if (!joints.empty()) out["joints"] = joints;
+    std::cout << out.dump(2) << "\n";
+  } else {
     std::cout << multibody::rigid_bodies_text(loaded.system.name, bodies);
+    if (!joints.empty()) std::cout << multibody::joints_text(joints);
+  }
   return 0;
 }
 

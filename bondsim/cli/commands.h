@@ -12,6 +12,7 @@ void add_check_command(CLI::App& app, int& exit_code);  // cmd_check.cpp
 void add_plot_command(CLI::App& app, int& exit_code);   // cmd_plot.cpp
 void add_graph_command(CLI::App& app, int& exit_code);  // cmd_graph.cpp (engine front end)
 void add_info_command(CLI::App& app, int& exit_code);   // cmd_info.cpp (multibody)
+void add_import_command(CLI::App& app, int& exit_code); // cmd_import.cpp (URDF)
 
 // Shared by the subcommands that load a model: --lib DIR and --set path=value.
 struct ModelArgs {

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   bondsim::cli::add_plot_command(app, exit_code);
   bondsim::cli::add_graph_command(app, exit_code);
   bondsim::cli::add_info_command(app, exit_code);
+  bondsim::cli::add_import_command(app, exit_code);
   // The multibody library's mesh builtins (mesh_volume, mesh_com, mesh_inertia).
   bondsim::multibody::register_multibody_builtins(bondsim::graph::builtin_registry());
   try {

@@ -1,0 +1,43 @@
+#pragma once
+// The bond-graph model of a kinematic tree, as text of the modelling language on
+// models/lib/multibody.bgm (docs/urdf.md documents the interface):
+//   - one RigidBody per moving body (frame axes: its URDF link frame; origin: its centre
+//     of mass), a FixedBody for the root; RevoluteJoint / PrismaticJoint per movable
+//     joint, its axis in the parent's body frame;
+//   - per independent joint i: parameters q<i>_0, v<i>_0, tau<i>, damping<i>,
+//     friction<i>; outputs q<i>_rad (q<i>_m), v<i>_radps (v<i>_mps), tau<i>_Nm (tau<i>_N);
+//     the joint's effort is tau<i> - damping<i> qd - friction<i> qd / sqrt(qd^2 +
+//     friction_speed^2) (a regularised Coulomb friction);
+//   - a mimic joint follows its leader through a transformer (rate = multiplier x the
+//     leader's rate), from q = multiplier q_leader_0 + offset;
+//   - the bodies' initial poses and velocities as parameters computed from q<i>_0 and
+//     v<i>_0 (so --set q2_0=0.5 poses the whole robot);
+//   - outputs LINK_x_m, LINK_y_m, LINK_z_m: each moving body's frame origin in the base
+//     frame; `annotate joint (...)` per movable joint for `bondsim info`;
+//   - the ipc block sending the script's joints (rad, or mm) and receiving the scene's
+//     probes.
+
+#include <string>
+#include <vector>
+
+#include "bondsim/importers/urdf/kinematic_tree.h"
+
+namespace bondsim::importers::urdf {
+
+struct ModelNames {
+  std::string model;
+  std::vector<std::string> bodies;  // per Tree::bodies: the instance names
+  std::vector<std::string> joints;  // per Tree::joints
+};
+
+// `probes`: the scene's probe names (the ipc block receives them); `source` names the
+// URDF file in the header comment.
+// `sends`: the joints the ipc block sends, in the script's order (Tree::joints indices).
+std::string model_text(const Tree& tree, const ModelNames& names, const std::vector<std::size_t>& sends,
+                       const std::vector<std::string>& probes, const std::string& source);
+
+// Instance names for the tree's bodies and joints (identifiers, unique, clear of the
+// generated parameter names).
+ModelNames model_names(const Tree& tree, const std::string& model_name);
+
+}  // namespace bondsim::importers::urdf

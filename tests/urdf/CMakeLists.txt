@@ -1,0 +1,22 @@
+# tests/urdf/: `bondsim import urdf`.  The errors in process (gtest); the generated
+# models and scenes through the real programs against Pinocchio (check_import.py, run
+# with ${BONDSIM_PYTHON}: .ci/install-python makes it, with pin and example-robot-data).
+add_executable(test_urdf_errors test_urdf_errors.cpp)
+target_link_libraries(test_urdf_errors PRIVATE bondsim_urdf_import GTest::gtest_main)
+bondsim_defaults(test_urdf_errors)
+gtest_discover_tests(test_urdf_errors DISCOVERY_TIMEOUT 60)
+
+# One ctest per robot: NAME, the checks, then the URDF (--urdf FILE or --example-robot-data REL).
+function(urdf_pinocchio_test name)
+  add_test(NAME urdf_pinocchio_${name}
+    COMMAND ${BONDSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_import.py
+            --bondsim $<TARGET_FILE:bondsim> --visual $<TARGET_FILE:bondsim-visual>
+            --work ${CMAKE_CURRENT_BINARY_DIR}/work_${name} ${ARGN})
+  set_tests_properties(urdf_pinocchio_${name} PROPERTIES LABELS no_sanitize TIMEOUT 300)
+endfunction()
+set(fixtures ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+urdf_pinocchio_test(tilted_chain --urdf ${fixtures}/tilted_chain.urdf)
+urdf_pinocchio_test(prismatic --urdf ${fixtures}/prismatic.urdf)
+urdf_pinocchio_test(mimic --urdf ${fixtures}/mimic.urdf)
+urdf_pinocchio_test(ur5 --example-robot-data robots/ur_description/urdf/ur5_robot.urdf)
+urdf_pinocchio_test(double_pendulum --example-robot-data robots/double_pendulum_description/urdf/double_pendulum.urdf)

@@ -1,0 +1,195 @@
+"""Imports a URDF with `bondsim import urdf` and checks the model and the scene against
+Pinocchio (pin_reference.py):
+  fk       every moving body's frame origin (the model's LINK_x_m outputs at t = 0, one
+           bondsim run per pose) and every scene probe (`bondsim-visual probe --poses`,
+           one call for all poses) at random poses: 1e-9 m;
+  passive  the joint motion under gravity with the URDF's damping from a non-trivial pose
+           and non-zero rates over 0.5 s: 1e-6 rad (or m);
+  effort   the same with constant joint efforts tau<i>;
+  mass     the bodies' masses, centres of mass and inertias (`bondsim info --json`)
+           against Pinocchio's (which merges fixed links as the importer does), and the
+           total mass against the URDF's links.
+Exit status 0 when every check passes; each check prints its largest error.
+"""
+import argparse
+import csv
+import json
+import shutil
+import subprocess
+import sys
+import sysconfig
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from pin_reference import Reference  # noqa: E402
+
+
+def run(cmd, **kw):
+    r = subprocess.run([str(c) for c in cmd], capture_output=True, text=True, timeout=600, **kw)
+    if r.returncode != 0:
+        raise SystemExit(f"FAILED: {' '.join(map(str, cmd))}\n{r.stdout}\n{r.stderr}")
+    return r.stdout
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    header = rows[0]
+    data = np.array([[float(x) for x in r] for r in rows[1:]])
+    return {h: data[:, k] for k, h in enumerate(header)}
+
+
+def settings(ref, q, v, tau):
+    out = []
+    for k, j in enumerate(ref.independent):
+        i = j["index"]
+        out += ["--set", f"q{i}_0={float(q[k])!r}", "--set", f"v{i}_0={float(v[k])!r}", "--set", f"tau{i}={float(tau[k])!r}"]
+    return out
+
+
+def random_pose(ref, rng):
+    q = []
+    for j in ref.independent:
+        if j["type"] == "prismatic":
+            lo, hi = j["limit"]["lower"], j["limit"]["upper"]
+            q.append(rng.uniform(lo, hi) if hi > lo else rng.uniform(-0.2, 0.2))
+        else:
+            q.append(rng.uniform(-np.pi, np.pi))
+    return np.array(q)
+
+
+def script_units(ref, q):
+    """The scene's pose: every script joint (independent and mimic) in degrees or mm."""
+    full = ref.full(q)
+    return [1000 * x if j["type"] == "prismatic" else np.degrees(x) for x, j in zip(full, ref.all)]
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--bondsim", required=True)
+    p.add_argument("--visual", required=True)
+    p.add_argument("--urdf", help="a URDF file")
+    p.add_argument("--example-robot-data", metavar="REL",
+                   help="a URDF of the example-robot-data package installed beside Pinocchio, e.g. "
+                        "robots/ur_description/urdf/ur5_robot.urdf (its package:// URIs resolved with --package)")
+    p.add_argument("--work", required=True)
+    p.add_argument("--package", action="append", default=[])
+    p.add_argument("--checks", default="fk,passive,effort,mass")
+    p.add_argument("--poses", type=int, default=100)
+    p.add_argument("--body-poses", type=int, default=10)
+    p.add_argument("--t-end", type=float, default=0.5)
+    p.add_argument("--seed", type=int, default=1)
+    a = p.parse_args()
+    checks = set(a.checks.split(","))
+    if a.example_robot_data:
+        erd = Path(sysconfig.get_paths()["purelib"]) / "cmeel.prefix" / "share" / "example-robot-data"
+        a.urdf = str(erd / a.example_robot_data)
+        a.package.append(f"example-robot-data={erd}")
+    if not a.urdf:
+        p.error("give --urdf FILE or --example-robot-data REL")
+    work = Path(a.work)
+    shutil.rmtree(work, ignore_errors=True)
+    work.mkdir(parents=True)
+    imp = ["import", "urdf", a.urdf, "--out", work]
+    for pk in a.package:
+        imp += ["--package", pk]
+    print(run([a.bondsim] + imp).strip())
+    model = next(work.glob("*.bgm"))
+    scene = model.with_suffix(".scn")
+    info = json.loads(run([a.bondsim, "info", model, "--json"]))
+    ref = Reference(a.urdf, info["joints"])
+    rng = np.random.default_rng(a.seed)
+    failed = []
+
+    def report(name, err, bound, unit):
+        ok = err <= bound
+        print(f"{name}: max error {err:.3e} {unit} (bound {bound:.0e}) {'ok' if ok else 'FAILED'}")
+        if not ok:
+            failed.append(name)
+
+    bodies = [b["name"] for b in info["rigid_bodies"] if b["joint"] > 0]
+    if "fk" in checks:
+        # The bodies: the model's initial pose, one run per pose (each a whole start-up of
+        # bondsim, so fewer poses than for the probes).
+        err = 0.0
+        for _ in range(a.body_poses):
+            q = random_pose(ref, rng)
+            out = work / "pose.csv"
+            run([a.bondsim, "run", model, "--t-end", "0.001", "--output-interval", "0.001", "--out", out]
+                + settings(ref, q, np.zeros(ref.n), np.zeros(ref.n)))
+            rows = read_csv(out)
+            want = ref.frame_origins(q, bodies)
+            for b in bodies:
+                got = np.array([rows[f"{b}_{c}_m"][0] for c in "xyz"])
+                err = max(err, np.abs(got - want[b]).max())
+        report(f"fk bodies ({len(bodies)} bodies, {a.body_poses} poses)", err, 1e-9, "m")
+        # The probes: one per leaf link, at the link frame's origin; every pose in one call.
+        poses = [random_pose(ref, rng) for _ in range(a.poses)]
+        pose_file = work / "poses.txt"
+        pose_file.write_text("".join(",".join(repr(float(x)) for x in script_units(ref, q)) + "\n" for q in poses))
+        lines = [l.split() for l in run([a.visual, "probe", scene, "--poses", pose_file]).split("\n") if l.strip()]
+        per_pose = len(lines) // a.poses
+        assert per_pose * a.poses == len(lines) and per_pose > 0, "one line per probe and pose"
+        err = 0.0
+        for k, q in enumerate(poses):
+            probes = lines[k * per_pose:(k + 1) * per_pose]
+            want = ref.frame_origins(q, [pr[0] for pr in probes])
+            for name, x, y, z in probes:
+                got = np.array([float(x), float(y), float(z)]) / 1000.0
+                err = max(err, np.abs(got - want[name]).max())
+        report(f"fk probes ({len(probes)} probes, {a.poses} poses)", err, 1e-9, "m")
+
+    def motion(tag, tau):
+        q0 = random_pose(ref, rng) * 0.5
+        v0 = rng.uniform(-0.5, 0.5, ref.n)
+        out = work / f"{tag}.csv"
+        run([a.bondsim, "run", model, "--t-end", str(a.t_end), "--output-interval", "0.01", "--rtol", "1e-11",
+             "--atol", "1e-11", "--out", out] + settings(ref, q0, v0, tau))
+        rows = read_csv(out)
+        t = rows["t_s"]
+        q_ref, _ = ref.simulate(q0, v0, tau, t)
+        err = 0.0
+        for k, j in enumerate(ref.independent):
+            col = f"q{j['index']}_m" if j["type"] == "prismatic" else f"q{j['index']}_rad"
+            err = max(err, np.abs(rows[col] - q_ref[:, k]).max())
+        spread = np.abs(q_ref - q_ref[0]).max()
+        report(f"{tag} ({a.t_end} s, joints moved up to {spread:.3g})", err, 1e-6, "rad or m")
+
+    if "passive" in checks:
+        motion("passive", np.zeros(ref.n))
+    if "effort" in checks:
+        tau = np.array([rng.uniform(-0.5, 0.5) * max(1.0, j.get("limit", {}).get("effort", 1.0) * 0.05)
+                        for j in ref.independent])
+        motion("effort", tau)
+
+    if "mass" in checks:
+        # Pinocchio's inertia of each joint: the links it moves, merged through fixed joints,
+        # in the joint's (= the child link's) frame; the model's bodies use the same frame.
+        err_m = err_c = err_i = 0.0
+        for b in info["rigid_bodies"]:
+            if b["joint"] == 0:
+                continue
+            j = next(j for j in ref.all if j["index"] == b["joint"])
+            I = ref.model.inertias[ref.model.getJointId(j["name"])]
+            err_m = max(err_m, abs(b["mass_kg"] - I.mass) / I.mass)
+            err_c = max(err_c, np.abs(np.array(b["com_m"]) - I.lever).max())
+            err_i = max(err_i, np.abs(np.array(b["inertia_kgm2"]) - I.inertia).max() / np.abs(I.inertia).max())
+        total = sum(b["mass_kg"] for b in info["rigid_bodies"])
+        urdf_total = sum(float(m.get("value")) for m in __import__("xml.etree.ElementTree", fromlist=["x"]).parse(
+            a.urdf).getroot().iter("mass"))
+        report("body masses (relative)", err_m, 1e-14, "")
+        report("body centres of mass", err_c, 1e-14, "m")
+        report("body inertias (relative to the largest entry)", err_i, 1e-13, "")
+        report("total mass (relative)", abs(total - urdf_total) / urdf_total, 1e-14, "")
+
+    if failed:
+        print("FAILED:", ", ".join(failed))
+        return 1
+    print("all checks passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

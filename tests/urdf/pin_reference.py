@@ -1,0 +1,102 @@
+"""Pinocchio references for imported URDF models: forward kinematics of link frames and
+the joint motion under gravity, damping, Coulomb friction (regularised as the generated
+model does) and constant efforts, integrated with scipy at rtol = atol = 1e-12.
+
+Mimic joints: Pinocchio reads the URDF with every movable joint independent (mimic=False);
+the reference then restricts the motion to q_full = G q + offset (G: one column per
+independent joint, the multipliers in the mimic rows), so M_r = G' M G and the
+generalised forces are G' (tau_full - nle): an independent route from the bond-graph
+transformer the model uses.
+"""
+import numpy as np
+import pinocchio as pin
+from scipy.integrate import solve_ivp
+
+
+class Reference:
+    def __init__(self, urdf, joints, friction_speed=1e-3):
+        """joints: `bondsim info --json`'s joint list (index, name, type, mimic_of, ...)."""
+        self.model = pin.buildModelFromUrdf(str(urdf))
+        self.data = self.model.createData()
+        self.friction_speed = friction_speed
+        self.independent = sorted((j for j in joints if "mimic_of" not in j), key=lambda j: j["index"])
+        self.all = sorted(joints, key=lambda j: j["index"])
+        n, m = len(self.independent), len(self.all)
+        column = {j["index"]: k for k, j in enumerate(self.independent)}
+        self.G = np.zeros((m, n))
+        self.offset = np.zeros(m)
+        for r, j in enumerate(self.all):
+            if "mimic_of" in j:
+                self.G[r, column[j["mimic_of"]]] = j["multiplier"]
+                self.offset[r] = j["offset"]
+            else:
+                self.G[r, column[j["index"]]] = 1.0
+        self.damping = np.array([j["damping"] for j in self.all])
+        self.friction = np.array([j["friction"] for j in self.all])
+        self.ids = [self.model.getJointId(j["name"]) for j in self.all]
+        for j, jid in zip(self.all, self.ids):
+            assert jid < self.model.njoints, f"Pinocchio has no joint {j['name']}"
+        self.n = n
+
+    def full(self, q):
+        return self.G @ np.asarray(q) + self.offset
+
+    def configuration(self, q):
+        """Pinocchio's q (continuous joints take cos, sin) and the map of velocities."""
+        qf = self.full(q)
+        qp = pin.neutral(self.model)
+        for angle, jid in zip(qf, self.ids):
+            jm = self.model.joints[jid]
+            if jm.nq == 2:
+                qp[jm.idx_q], qp[jm.idx_q + 1] = np.cos(angle), np.sin(angle)
+            else:
+                qp[jm.idx_q] = angle
+        return qp
+
+    def velocity_rows(self):
+        return [self.model.joints[jid].idx_v for jid in self.ids]
+
+    def frame_origin(self, q, link):
+        pin.framesForwardKinematics(self.model, self.data, self.configuration(q))
+        return self.data.oMf[self.model.getFrameId(link)].translation.copy()
+
+    def frame_origins(self, q, links):
+        pin.framesForwardKinematics(self.model, self.data, self.configuration(q))
+        return {l: self.data.oMf[self.model.getFrameId(l)].translation.copy() for l in links}
+
+    def acceleration(self, q, v, tau):
+        qp = self.configuration(q)
+        rows = self.velocity_rows()
+        vf = np.zeros(self.model.nv)
+        vfull = self.G @ v
+        vf[rows] = vfull
+        M = pin.crba(self.model, self.data, qp)
+        M = np.triu(M) + np.triu(M, 1).T
+        h = pin.nle(self.model, self.data, qp, vf)
+        Mj = M[np.ix_(rows, rows)]
+        friction = -self.damping * vfull - self.friction * vfull / np.sqrt(vfull**2 + self.friction_speed**2)
+        rhs = self.G.T @ (friction - h[rows]) + tau
+        return np.linalg.solve(self.G.T @ Mj @ self.G, rhs)
+
+    def simulate(self, q0, v0, tau, times, method="DOP853"):
+        n = self.n
+        tau = np.asarray(tau, dtype=float)
+
+        def f(_t, x):
+            return np.concatenate([x[n:], self.acceleration(x[:n], x[n:], tau)])
+
+        sol = solve_ivp(f, (times[0], times[-1]), np.concatenate([q0, v0]), method=method, t_eval=times,
+                        rtol=1e-12, atol=1e-12)
+        assert sol.success, sol.message
+        return sol.y[:n].T, sol.y[n:].T
+
+    def rnea(self, q, v, a):
+        """Joint efforts of the independent joints for a prescribed motion (mimics follow)."""
+        qp = self.configuration(q)
+        rows = self.velocity_rows()
+        vf = np.zeros(self.model.nv)
+        af = np.zeros(self.model.nv)
+        vf[rows] = self.G @ v
+        af[rows] = self.G @ a
+        tau = pin.rnea(self.model, self.data, qp, vf, af)
+        return self.G.T @ tau[rows]

@@ -1,0 +1,173 @@
+// The importer's errors: each names the file, the line and column of the element and
+// what was expected; and a failed import writes nothing.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "bondsim/importers/urdf/import_urdf.h"
+#include "bondsim/importers/urdf/kinematic_tree.h"
+
+namespace fs = std::filesystem;
+using namespace bondsim::importers::urdf;
+
+namespace {
+
+// A two-link robot with a place for one more element in each link and joint.
+std::string robot(const std::string& extra_links, const std::string& joints) {
+  return "<?xml version=\"1.0\"?>\n"
+         "<robot name=\"r\">\n"
+         "  <link name=\"base\"/>\n"
+         "  <link name=\"a\">\n"
+         "    <inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial>\n"
+         "  </link>\n" +
+         extra_links + joints + "</robot>\n";
+}
+
+const std::string kJointBaseA =
+    "  <joint name=\"ja\" type=\"revolute\"><parent link=\"base\"/><child link=\"a\"/>\n"
+    "    <limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n";
+
+std::string error_of(const std::string& text) {
+  try {
+    build_tree(read_document_text(text, "t.urdf"));
+  } catch (const bondsim::SourceError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+class TempDir {
+ public:
+  TempDir() : path_(fs::temp_directory_path() / ("urdf_errors_" + std::to_string(::getpid()))) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+}  // namespace
+
+TEST(UrdfErrors, MalformedXmlNamesTheLine) {
+  // tinyxml2 reports a mismatched end tag at the element it fails to close.
+  std::string e = error_of("<robot name=\"r\">\n  <link name=\"a\">\n  </lnk>\n</robot>\n");
+  EXPECT_NE(e.find("t.urdf:2: error: malformed XML (XML_ERROR_MISMATCHED_ELEMENT: XMLElement name=link)"),
+            std::string::npos)
+      << e;
+  e = error_of("<robot name=\"r\">\n  <link name=\"a\"/>\n\n  <joint name=\"j type=\"fixed\"/>\n</robot>\n");
+  EXPECT_NE(e.find("t.urdf:4: error: malformed XML"), std::string::npos) << e;
+}
+
+TEST(UrdfErrors, UnknownJointType) {
+  const std::string e = error_of(robot("", "  <joint name=\"ja\" type=\"hinge\"><parent link=\"base\"/><child link=\"a\"/></joint>\n"));
+  EXPECT_NE(e.find("t.urdf:7:3: error: unknown joint type 'hinge' in <joint name=\"ja\">"), std::string::npos) << e;
+}
+
+TEST(UrdfErrors, PlanarJointIsRefused) {
+  const std::string e = error_of(robot("", "  <joint name=\"ja\" type=\"planar\"><parent link=\"base\"/><child link=\"a\"/></joint>\n"));
+  EXPECT_NE(e.find("t.urdf:7:3: error: found joint type 'planar'"), std::string::npos) << e;
+}
+
+TEST(UrdfErrors, LinkReachedTwice) {
+  const std::string b = "  <link name=\"b\"/>\n";
+  const std::string e = error_of(robot(b, kJointBaseA +
+                                             "  <joint name=\"jb\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/></joint>\n"));
+  EXPECT_NE(e.find("t.urdf:10:3: error: link 'a' reached twice, by joint 'ja' and by joint 'jb'"), std::string::npos)
+      << e;
+  EXPECT_NE(e.find("note: joint 'ja' is at 8:3"), std::string::npos) << e;
+}
+
+TEST(UrdfErrors, KinematicLoop) {
+  // base -> a -> b -> c -> b would reach b twice; a loop that closes on itself is b <-> c
+  // with neither reached from the root.
+  const std::string links = "  <link name=\"b\"/>\n  <link name=\"c\"/>\n";
+  const std::string e =
+      error_of(robot(links, kJointBaseA + "  <joint name=\"jbc\" type=\"fixed\"><parent link=\"b\"/><child link=\"c\"/></joint>\n"
+                                          "  <joint name=\"jcb\" type=\"fixed\"><parent link=\"c\"/><child link=\"b\"/></joint>\n"));
+  EXPECT_NE(e.find("error: a kinematic loop through link 'b'"), std::string::npos) << e;
+  EXPECT_NE(e.find("t.urdf:12:3"), std::string::npos) << e;
+}
+
+TEST(UrdfErrors, NonPositiveDefiniteInertia) {
+  const std::string bad =
+      "  <link name=\"bad\">\n"
+      "    <inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"2\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial>\n"
+      "  </link>\n";
+  const std::string e = error_of(robot(bad, kJointBaseA +
+                                               "  <joint name=\"jbad\" type=\"fixed\"><parent link=\"a\"/><child link=\"bad\"/></joint>\n"));
+  EXPECT_NE(e.find("t.urdf:8:5: error: found an inertia that is not positive definite in link 'bad' (eigenvalues -1,"),
+            std::string::npos)
+      << e;
+}
+
+TEST(UrdfErrors, MasslessMovingLinkIsRejected) {
+  const std::string e = error_of(
+      robot("  <link name=\"empty\"/>\n",
+            kJointBaseA + "  <joint name=\"je\" type=\"continuous\"><parent link=\"a\"/><child link=\"empty\"/></joint>\n"));
+  EXPECT_NE(e.find("t.urdf:10:3: error: joint 'je' moves link 'empty', which has no mass"), std::string::npos) << e;
+}
+
+TEST(UrdfErrors, MasslessFixedLinkIsMerged) {
+  const Tree tree = build_tree(read_document_text(
+      robot("  <link name=\"empty\"/>\n",
+            kJointBaseA + "  <joint name=\"je\" type=\"fixed\"><parent link=\"a\"/><child link=\"empty\"/></joint>\n"),
+      "t.urdf"));
+  ASSERT_EQ(tree.bodies.size(), 2u);
+  EXPECT_EQ(tree.bodies[1].links.size(), 2u);
+}
+
+TEST(UrdfErrors, JointNamesAMissingLink) {
+  const std::string e =
+      error_of(robot("", "  <joint name=\"ja\" type=\"fixed\"><parent link=\"base\"/><child link=\"nope\"/></joint>\n"));
+  EXPECT_NE(e.find("t.urdf:7:3: error: joint 'ja' names link 'nope'"), std::string::npos) << e;
+}
+
+TEST(UrdfErrors, BadNumber) {
+  const std::string e = error_of(
+      "<robot name=\"r\">\n  <link name=\"a\">\n    <inertial><mass value=\"1kg\"/></inertial>\n  </link>\n</robot>\n");
+  EXPECT_NE(e.find("t.urdf:3:15: error: found '1kg' in attribute value of <mass>, expected a decimal number"),
+            std::string::npos)
+      << e;
+}
+
+TEST(UrdfErrors, MimicOfAMissingJoint) {
+  const std::string e = error_of(robot(
+      "", "  <joint name=\"ja\" type=\"continuous\"><parent link=\"base\"/><child link=\"a\"/><mimic joint=\"zz\"/></joint>\n"));
+  EXPECT_NE(e.find("error: joint 'ja' mimics 'zz', expected a movable joint of the robot"), std::string::npos) << e;
+}
+
+TEST(UrdfErrors, MissingMeshListsEveryPlaceSearchedAndWritesNothing) {
+  TempDir dir;
+  const std::string mesh_link =
+      "  <link name=\"m\">\n"
+      "    <inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial>\n"
+      "    <visual><geometry><mesh filename=\"package://kit/meshes/m.stl\"/></geometry></visual>\n"
+      "  </link>\n";
+  write(dir.path() / "r.urdf",
+        robot(mesh_link, kJointBaseA + "  <joint name=\"jm\" type=\"fixed\"><parent link=\"a\"/><child link=\"m\"/></joint>\n"));
+  ImportOptions options;
+  options.urdf = dir.path() / "r.urdf";
+  options.out = dir.path() / "out";
+  options.packages = {{"kit", dir.path() / "kit_here"}, {"other", dir.path() / "other"}};
+  options.ros_package_path = {dir.path() / "ros1", dir.path() / "ros2"};
+  std::string e;
+  try {
+    import_urdf(options);
+  } catch (const bondsim::SourceError& err) {
+    e = err.what();
+  }
+  EXPECT_NE(e.find("r.urdf:9:23: error: mesh 'package://kit/meshes/m.stl' not found"), std::string::npos) << e;
+  for (const fs::path& p : {dir.path() / "kit_here/meshes/m.stl", dir.path() / "ros1/kit/meshes/m.stl",
+                            dir.path() / "ros2/kit/meshes/m.stl"}) {
+    EXPECT_NE(e.find("note: searched " + p.string()), std::string::npos) << e;
+  }
+  EXPECT_EQ(e.find("other"), std::string::npos) << e;
+  EXPECT_FALSE(fs::exists(dir.path() / "out")) << "a failed import wrote its folder";
+}
