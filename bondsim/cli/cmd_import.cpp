@@ -1,4 +1,5 @@
-// `bondsim import urdf FILE.urdf --out DIR [--package NAME=PATH]... [--name NAME]`: a
+// `bondsim import urdf FILE.urdf --out DIR [--package NAME=PATH]... [--name NAME]
+// [--efforts CSV | --drive CSV]`: a
 // robot's URDF -> DIR/NAME.bgm (the model) and DIR/NAME.scn (the scene script), with
 // the meshes in DIR/parts/ (docs/urdf.md).
 #include <cstdlib>
@@ -17,6 +18,8 @@ struct ImportArgs {
   std::string out;
   std::vector<std::string> packages;
   std::string name;
+  std::string efforts;
+  std::string drive;
 };
 
 int import_urdf_command(const ImportArgs& a) {
@@ -24,6 +27,8 @@ int import_urdf_command(const ImportArgs& a) {
   options.urdf = a.urdf;
   options.out = a.out;
   options.name = a.name;
+  options.efforts = a.efforts;
+  options.drive = a.drive;
   for (const auto& p : a.packages) options.packages.push_back(importers::urdf::parse_package_option(p));
   if (const char* env = std::getenv("ROS_PACKAGE_PATH")) options.ros_package_path = importers::urdf::split_search_path(env);
   const auto r = importers::urdf::import_urdf(options);
@@ -45,6 +50,11 @@ void add_import_command(CLI::App& app, int& exit_code) {
   urdf->add_option("--package", a->packages, "NAME=PATH: where package://NAME/... URIs point (repeatable; "
                                               "then $ROS_PACKAGE_PATH)");
   urdf->add_option("--name", a->name, "the model's name (default: the URDF robot name)");
+  urdf->add_option("--efforts", a->efforts, "CSV of t_s, tau<i>_Nm (tau<i>_N) columns: joint efforts, linear "
+                                             "between rows, added to the constant tau<i>");
+  urdf->add_option("--drive", a->drive, "CSV of t_s, q<i>_rad (q<i>_m) for every joint: a kinematic drive "
+                                         "(cubic spline); tau<i>_Nm are then the efforts it needs")
+      ->excludes("--efforts");
   urdf->callback([a, &exit_code] { exit_code = import_urdf_command(*a); });
 }
 

@@ -6,6 +6,12 @@ Pinocchio (pin_reference.py):
   passive  the joint motion under gravity with the URDF's damping from a non-trivial pose
            and non-zero rates over 0.5 s: 1e-6 rad (or m);
   effort   the same with constant joint efforts tau<i>;
+  efforts  the motion under efforts from a CSV (--efforts, linear between rows) with
+           the reference interpolating the same rows: 1e-6 rad (or m) over 0.5 s;
+  drive    a kinematic drive from a CSV of joint positions (--drive, a natural cubic
+           spline): the model's joint efforts against Pinocchio's RNEA on scipy's natural
+           spline through the same rows (plus damping and friction), within 1e-6 of the
+           peak effort;
   mass     the bodies' masses, centres of mass and inertias (`bondsim info --json`)
            against Pinocchio's (which merges fixed links as the importer does), and the
            total mass against the URDF's links.
@@ -76,7 +82,7 @@ def main():
                         "robots/ur_description/urdf/ur5_robot.urdf (its package:// URIs resolved with --package)")
     p.add_argument("--work", required=True)
     p.add_argument("--package", action="append", default=[])
-    p.add_argument("--checks", default="fk,passive,effort,mass")
+    p.add_argument("--checks", default="fk,passive,effort,efforts,drive,mass")
     p.add_argument("--poses", type=int, default=100)
     p.add_argument("--body-poses", type=int, default=10)
     p.add_argument("--t-end", type=float, default=0.5)
@@ -163,6 +169,78 @@ def main():
         tau = np.array([rng.uniform(-0.5, 0.5) * max(1.0, j.get("limit", {}).get("effort", 1.0) * 0.05)
                         for j in ref.independent])
         motion("effort", tau)
+
+    def csv_columns(path, columns):
+        with open(path, "w") as f:
+            f.write(",".join(columns) + "\n")
+            for row in zip(*[columns_data[c] for c in columns]):
+                f.write(",".join(repr(float(x)) for x in row) + "\n")
+
+    if "efforts" in checks:
+        # Efforts of a few N m (N) changing within the run, one row per 5 ms.
+        t_rows = np.arange(0.0, a.t_end + 1e-9, 0.005)
+        columns_data = {"t_s": t_rows}
+        names = ["t_s"]
+        amp = rng.uniform(0.2, 1.0, ref.n)
+        freq = rng.uniform(5.0, 15.0, ref.n)
+        for k, j in enumerate(ref.independent):
+            col = f"tau{j['index']}_N" if j["type"] == "prismatic" else f"tau{j['index']}_Nm"
+            columns_data[col] = amp[k] * np.sin(freq[k] * t_rows)
+            names.append(col)
+        sub = work / "efforts"
+        csv_columns(work / "efforts_in.csv", names)
+        run([a.bondsim] + imp[:3] + ["--out", sub, "--efforts", work / "efforts_in.csv"] + imp[5:])
+        m = next(sub.glob("*.bgm"))
+        q0 = random_pose(ref, rng) * 0.5
+        out = work / "efforts.csv"
+        run([a.bondsim, "run", m, "--t-end", str(a.t_end), "--output-interval", "0.01", "--rtol", "1e-11",
+             "--atol", "1e-11", "--out", out] + settings(ref, q0, np.zeros(ref.n), np.zeros(ref.n)))
+        rows = read_csv(out)
+        table = np.array([columns_data[c] for c in names[1:]])
+        q_ref, _ = ref.simulate(q0, np.zeros(ref.n), np.zeros(ref.n), rows["t_s"],
+                                tau_of_t=lambda t: np.array([np.interp(t, t_rows, r) for r in table]), breaks=t_rows)
+        err = 0.0
+        for k, j in enumerate(ref.independent):
+            col = f"q{j['index']}_m" if j["type"] == "prismatic" else f"q{j['index']}_rad"
+            err = max(err, np.abs(rows[col] - q_ref[:, k]).max())
+        report(f"efforts from a CSV ({a.t_end} s)", err, 1e-6, "rad or m")
+
+    if "drive" in checks:
+        # Positions around a random pose, one row per 2 ms; the spline's second derivative
+        # is what the drive imposes.
+        from scipy.interpolate import CubicSpline
+        t_rows = np.arange(0.0, a.t_end + 1e-9, 0.002)
+        centre = random_pose(ref, rng) * 0.5
+        amp = rng.uniform(0.2, 0.6, ref.n)
+        freq = rng.uniform(2.0, 8.0, ref.n)
+        columns_data = {"t_s": t_rows}
+        names = ["t_s"]
+        splines = []
+        for k, j in enumerate(ref.independent):
+            scale = 0.1 if j["type"] == "prismatic" else 1.0
+            col = f"q{j['index']}_m" if j["type"] == "prismatic" else f"q{j['index']}_rad"
+            columns_data[col] = centre[k] + scale * amp[k] * np.sin(freq[k] * t_rows + k)
+            names.append(col)
+            splines.append(CubicSpline(t_rows, columns_data[col], bc_type="natural"))
+        sub = work / "drive"
+        csv_columns(work / "drive_in.csv", names)
+        run([a.bondsim] + imp[:3] + ["--out", sub, "--drive", work / "drive_in.csv"] + imp[5:])
+        m = next(sub.glob("*.bgm"))
+        out = work / "drive.csv"
+        # The efforts are algebraic unknowns: with them in the error test (--error-test all)
+        # they are 3.6e-8 of their peak from the reference on tilted_chain; left out, the
+        # integrator lets them err by 2.3e-6 at the same tolerances.
+        run([a.bondsim, "run", m, "--t-end", str(a.t_end), "--output-interval", "0.01", "--rtol", "1e-10",
+             "--atol", "1e-10", "--error-test", "all", "--out", out])
+        rows = read_csv(out)
+        t = rows["t_s"]
+        tau_ref = np.array([ref.rnea([s(x) for s in splines], [s(x, 1) for s in splines],
+                                     [s(x, 2) for s in splines]) for x in t])
+        err = 0.0
+        for k, j in enumerate(ref.independent):
+            col = f"tau{j['index']}_N" if j["type"] == "prismatic" else f"tau{j['index']}_Nm"
+            err = max(err, np.abs(rows[col] - tau_ref[:, k]).max() / np.abs(tau_ref[:, k]).max())
+        report(f"drive: efforts vs RNEA, relative to each joint's peak ({a.t_end} s)", err, 1e-6, "")
 
     if "mass" in checks:
         # Pinocchio's inertia of each joint: the links it moves, merged through fixed joints,

@@ -78,20 +78,35 @@ class Reference:
         rhs = self.G.T @ (friction - h[rows]) + tau
         return np.linalg.solve(self.G.T @ Mj @ self.G, rhs)
 
-    def simulate(self, q0, v0, tau, times, method="DOP853"):
+    def simulate(self, q0, v0, tau, times, method="DOP853", tau_of_t=None, breaks=()):
+        """tau: constant efforts; tau_of_t(t): more efforts as a function of time, smooth
+        between the instants `breaks` (integrated one piece at a time, so that the
+        adaptive steps never straddle a kink)."""
         n = self.n
         tau = np.asarray(tau, dtype=float)
+        times = np.asarray(times, dtype=float)
 
-        def f(_t, x):
-            return np.concatenate([x[n:], self.acceleration(x[:n], x[n:], tau)])
+        def f(t, x):
+            total = tau if tau_of_t is None else tau + tau_of_t(t)
+            return np.concatenate([x[n:], self.acceleration(x[:n], x[n:], total)])
 
-        sol = solve_ivp(f, (times[0], times[-1]), np.concatenate([q0, v0]), method=method, t_eval=times,
-                        rtol=1e-12, atol=1e-12)
-        assert sol.success, sol.message
-        return sol.y[:n].T, sol.y[n:].T
+        edges = [times[0]] + [b for b in breaks if times[0] < b < times[-1]] + [times[-1]]
+        x = np.concatenate([q0, v0])
+        q_out, v_out = [], []
+        for k, (t0, t1) in enumerate(zip(edges[:-1], edges[1:])):
+            last = k == len(edges) - 2
+            inside = times[(times >= t0) & ((times <= t1) if last else (times < t1))]
+            t_eval = inside if len(inside) and inside[-1] == t1 else np.append(inside, t1)
+            sol = solve_ivp(f, (t0, t1), x, method=method, t_eval=t_eval, rtol=1e-12, atol=1e-12)
+            assert sol.success, sol.message
+            q_out.append(sol.y[:n, :len(inside)].T)
+            v_out.append(sol.y[n:, :len(inside)].T)
+            x = sol.y[:, -1]
+        return np.concatenate(q_out), np.concatenate(v_out)
 
     def rnea(self, q, v, a):
-        """Joint efforts of the independent joints for a prescribed motion (mimics follow)."""
+        """Joint efforts of the independent joints for a prescribed motion (mimics follow),
+        with what the joints' damping and friction take."""
         qp = self.configuration(q)
         rows = self.velocity_rows()
         vf = np.zeros(self.model.nv)
@@ -99,4 +114,6 @@ class Reference:
         vf[rows] = self.G @ v
         af[rows] = self.G @ a
         tau = pin.rnea(self.model, self.data, qp, vf, af)
-        return self.G.T @ tau[rows]
+        vfull = self.G @ v
+        friction = self.damping * vfull + self.friction * vfull / np.sqrt(vfull**2 + self.friction_speed**2)
+        return self.G.T @ (tau[rows] + friction)

@@ -171,3 +171,31 @@ TEST(UrdfErrors, MissingMeshListsEveryPlaceSearchedAndWritesNothing) {
   EXPECT_EQ(e.find("other"), std::string::npos) << e;
   EXPECT_FALSE(fs::exists(dir.path() / "out")) << "a failed import wrote its folder";
 }
+
+TEST(UrdfErrors, CsvInputsNeedTheirColumns) {
+  TempDir dir;
+  write(dir.path() / "r.urdf", robot("", kJointBaseA));
+  write(dir.path() / "drive.csv", "t_s,q2_rad\n0,0\n1,1\n");
+  write(dir.path() / "short.csv", "t_s\n0\n1\n");
+  ImportOptions options;
+  options.urdf = dir.path() / "r.urdf";
+  options.out = dir.path() / "out";
+  auto error = [&] {
+    try {
+      import_urdf(options);
+    } catch (const bondsim::SourceError& err) {
+      return std::string(err.what());
+    }
+    return std::string("(no error)");
+  };
+  options.drive = dir.path() / "drive.csv";
+  std::string e = error();
+  EXPECT_NE(e.find("drive.csv:1:5: error: found column 'q2_rad' in the drive file, expected t_s, q1_rad"),
+            std::string::npos)
+      << e;
+  options.drive = dir.path() / "short.csv";
+  e = error();
+  EXPECT_NE(e.find("short.csv:1:1: error: found no column q1_rad (joint 'ja') in the drive file"), std::string::npos)
+      << e;
+  EXPECT_FALSE(fs::exists(dir.path() / "out")) << "a failed import wrote its folder";
+}

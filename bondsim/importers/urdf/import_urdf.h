@@ -18,6 +18,11 @@ struct ImportOptions {
   std::vector<PackagePath> packages;
   std::vector<std::filesystem::path> ros_package_path;
   std::string name;  // empty: the URDF's robot name
+  // CSV inputs (model_text.h, TableInputs), copied beside the model as NAME_efforts.csv
+  // and NAME_drive.csv: efforts has t_s and tau<i>_Nm (tau<i>_N) columns, drive has t_s
+  // and q<i>_rad (q<i>_m) for every independent joint.
+  std::filesystem::path efforts;
+  std::filesystem::path drive;
 };
 
 struct ImportResult {
@@ -30,8 +35,8 @@ struct ImportResult {
   std::size_t parts = 0;
 };
 
-// Throws SourceError (the URDF's problems, at their element) or std::runtime_error (a
-// file that cannot be written).
+// Throws SourceError (the URDF's problems, at their element; a CSV input's header at its
+// column) or std::runtime_error (a file that cannot be written).
 ImportResult import_urdf(const ImportOptions& options);
 
 }  // namespace bondsim::importers::urdf

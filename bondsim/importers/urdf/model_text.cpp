@@ -1,5 +1,6 @@
 #include "bondsim/importers/urdf/model_text.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include "bondsim/importers/urdf/names.h"
@@ -57,8 +58,20 @@ ModelNames model_names(const Tree& tree, const std::string& model_name) {
   return names;
 }
 
+std::string effort_column(const MovableJoint& joint) {
+  return "tau" + std::to_string(joint.index) + (prismatic(joint) ? "_N" : "_Nm");
+}
+
+std::string position_column(const MovableJoint& joint) {
+  return "q" + std::to_string(joint.index) + (prismatic(joint) ? "_m" : "_rad");
+}
+
 std::string model_text(const Tree& tree, const ModelNames& names, const std::vector<std::size_t>& sends,
-                       const std::vector<std::string>& probes, const std::string& source) {
+                       const std::vector<std::string>& probes, const std::string& source, const TableInputs& tables) {
+  const bool driven = !tables.drive.empty();
+  auto drive_table = [&](const MovableJoint& j, const std::string& at) {
+    return "table(\"" + tables.drive + "\", \"t_s\", \"" + position_column(j) + "\", " + at + ", \"cubic\")";
+  };
   const auto& B = names.bodies;
   const auto& J = names.joints;
   std::ostringstream out;
@@ -137,7 +150,12 @@ std::string model_text(const Tree& tree, const ModelNames& names, const std::vec
     const std::string i = std::to_string(j.index);
     const bool p = prismatic(j);
     out << "  // " << i << ": " << j.name << "\n";
-    out << "  parameter q" << i << "_0 = 0;   // " << (p ? "m" : "rad") << "\n";
+    if (driven) {
+      out << "  parameter q" << i << "_0 = " << drive_table(j, "0") << ";   // " << (p ? "m" : "rad")
+          << ", the drive's start\n";
+    } else {
+      out << "  parameter q" << i << "_0 = 0;   // " << (p ? "m" : "rad") << "\n";
+    }
     out << "  parameter v" << i << "_0 = 0;   // " << (p ? "m/s" : "rad/s") << "\n";
     out << "  parameter tau" << i << " = 0;   // " << (p ? "N" : "N m") << ", constant joint effort\n";
     out << "  parameter damping" << i << " = " << number(j.damping) << ";   // " << (p ? "N s/m" : "N m s/rad")
@@ -219,17 +237,29 @@ std::string model_text(const Tree& tree, const ModelNames& names, const std::vec
     const std::string rate = J[k] + ".rate";
     if (!j.leader) {
       const std::string i = std::to_string(j.index);
-      out << "  Se " << J[k] << "_effort(e = tau" << i << " " << friction_law(rate, "damping" + i, "friction" + i)
+      std::string effort = "tau" + i;
+      if (std::find(tables.effort_columns.begin(), tables.effort_columns.end(), j.index) !=
+          tables.effort_columns.end()) {
+        effort += " + table(\"" + tables.efforts + "\", \"t_s\", \"" + effort_column(j) + "\", t)";
+      }
+      out << "  Se " << J[k] << "_effort(e = " << effort << " " << friction_law(rate, "damping" + i, "friction" + i)
           << ");\n";
-      // The joint rate's start: the solver makes the bodies' velocities consistent with
-      // the joints keeping fixed start values and moving guesses, and a joint's rate is
-      // otherwise a guess of 0.  A rotor of 1e-30 kg m^2 (kg) on the joint's rate, whose
-      // flow starts fixed at v<i>_0, carries it; its effort, 1e-30 x the joint's
-      // acceleration, is below the rounding of any robot's torques.
       out << "  1 " << J[k] << "_axis;\n";
-      out << "  I " << J[k] << "_rate_start(I = 1e-30, f0 = v" << i << "_0);\n";
       out << "  bond " << J[k] << "_effort -> " << J[k] << "_axis;\n  bond " << J[k] << "_axis -> " << J[k]
-          << ".drive;\n  bond " << J[k] << "_axis -> " << J[k] << "_rate_start;\n";
+          << ".drive;\n";
+      if (driven) {
+        // The drive prescribes the rate; its effort is what the motion needs beyond tau<i>.
+        out << "  Sf " << J[k] << "_drive(f = der(" << drive_table(j, "t") << "));\n";
+        out << "  bond " << J[k] << "_drive -> " << J[k] << "_axis;\n";
+      } else {
+        // The joint rate's start: the solver makes the bodies' velocities consistent with
+        // the joints keeping fixed start values and moving guesses, and a joint's rate is
+        // otherwise a guess of 0.  A rotor of 1e-30 kg m^2 (kg) on the joint's rate, whose
+        // flow starts fixed at v<i>_0, carries it; its effort, 1e-30 x the joint's
+        // acceleration, is below the rounding of any robot's torques.
+        out << "  I " << J[k] << "_rate_start(I = 1e-30, f0 = v" << i << "_0);\n";
+        out << "  bond " << J[k] << "_axis -> " << J[k] << "_rate_start;\n";
+      }
     } else {
       // The follower's rate is multiplier x the leader's; its own damping and friction act on it.
       const std::string& L = J[*j.leader];
@@ -294,10 +324,10 @@ std::string model_text(const Tree& tree, const ModelNames& names, const std::vec
     const std::string i = std::to_string(j.index);
     if (prismatic(j)) {
       out << "  output q" << i << "_m = " << J[k] << ".s;\n  output v" << i << "_mps = " << J[k] << ".rate;\n";
-      out << "  output tau" << i << "_N = " << J[k] << ".force;\n";
+      out << "  output tau" << i << "_N = " << (driven ? J[k] + "_drive.e" : J[k] + ".force") << ";\n";
     } else {
       out << "  output q" << i << "_rad = " << J[k] << ".q;\n  output v" << i << "_radps = " << J[k] << ".rate;\n";
-      out << "  output tau" << i << "_Nm = " << J[k] << ".torque;\n";
+      out << "  output tau" << i << "_Nm = " << (driven ? J[k] + "_drive.e" : J[k] + ".torque") << ";\n";
     }
   }
   for (std::size_t b = 1; b < tree.bodies.size(); ++b) {

@@ -32,9 +32,27 @@ struct ModelNames {
 
 // `probes`: the scene's probe names (the ipc block receives them); `source` names the
 // URDF file in the header comment.
+// Inputs from CSV files beside the model (the modelling language's table()):
+//   efforts  columns t_s and tau<i>_Nm (tau<i>_N for a prismatic joint), linear between
+//            rows: added to the constant tau<i> of the joints it has a column for;
+//   drive    columns t_s and q<i>_rad (q<i>_m) for every independent joint: a kinematic
+//            drive, each joint's rate the derivative of the natural cubic spline through
+//            its positions, from q<i>_0 = the spline at t = 0; tau<i>_Nm (N) is then the
+//            effort the drive needs (inverse dynamics, damping and friction included).
+struct TableInputs {
+  std::string efforts;
+  std::vector<int> effort_columns;
+  std::string drive;
+};
+
 // `sends`: the joints the ipc block sends, in the script's order (Tree::joints indices).
 std::string model_text(const Tree& tree, const ModelNames& names, const std::vector<std::size_t>& sends,
-                       const std::vector<std::string>& probes, const std::string& source);
+                       const std::vector<std::string>& probes, const std::string& source,
+                       const TableInputs& tables = {});
+
+// The column names of joint i's effort and position in the CSV inputs.
+std::string effort_column(const MovableJoint& joint);
+std::string position_column(const MovableJoint& joint);
 
 // Instance names for the tree's bodies and joints (identifiers, unique, clear of the
 // generated parameter names).
