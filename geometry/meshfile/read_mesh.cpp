@@ -1,6 +1,7 @@
 #include "geometry/meshfile/read_mesh.h"
 
 #include <assimp/Importer.hpp>
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -72,7 +73,7 @@ void add_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& paren
 
 }  // namespace
 
-TriangleSoup read_mesh(const std::filesystem::path& path) {
+TriangleSoup read_mesh(const std::filesystem::path& path, const ReadMeshOptions& options) {
   const std::string where = path.string();
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
@@ -90,6 +91,7 @@ TriangleSoup read_mesh(const std::filesystem::path& path) {
   }
 
   Assimp::Importer importer;
+  if (options.collada_keep_axes) importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(where, kImportFlags);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw MeshFileError(where, "assimp cannot read it (" +

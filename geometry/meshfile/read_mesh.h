@@ -13,8 +13,14 @@
 
 namespace bondsim::geometry {
 
+struct ReadMeshOptions {
+  // assimp turns a COLLADA file whose <up_axis> is Z_UP (or X_UP) into Y-up coordinates
+  // by default; robot descriptions (URDF, ROS) take the file's own axes as they stand.
+  bool collada_keep_axes = false;
+};
+
 // Throws MeshFileError naming the file when it is missing, unreadable, not a format
 // assimp reads, or holds no triangles.
-TriangleSoup read_mesh(const std::filesystem::path& path);
+TriangleSoup read_mesh(const std::filesystem::path& path, const ReadMeshOptions& options = {});
 
 }  // namespace bondsim::geometry

@@ -21,6 +21,6 @@ urdf_pinocchio_test(tilted_chain --urdf ${fixtures}/tilted_chain.urdf)
 urdf_pinocchio_test(prismatic --urdf ${fixtures}/prismatic.urdf)
 urdf_pinocchio_test(mimic --urdf ${fixtures}/mimic.urdf)
 urdf_pinocchio_test(ur5 --example-robot-data robots/ur_description/urdf/ur5_robot.urdf
-  --checks fk,passive,effort,drive,mass)
+  --checks fk,passive,effort,drive,meshes,mass)
 urdf_pinocchio_test(double_pendulum --example-robot-data robots/double_pendulum_description/urdf/double_pendulum.urdf
   --checks fk,passive,effort,mass)

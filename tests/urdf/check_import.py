@@ -12,6 +12,10 @@ Pinocchio (pin_reference.py):
            spline): the model's joint efforts against Pinocchio's RNEA on scipy's natural
            spline through the same rows (plus damping and friction), within 1e-6 of the
            peak effort;
+  meshes   each visual mesh part the import wrote (parts/*.stl) against the link's
+           collision mesh (an STL, read here) where the two share their origin: their
+           bounding boxes within 2 mm (different meshes of one link; 0.54 mm on the UR5,
+           whose visual meshes are COLLADA files in Z-up axes);
   mass     the bodies' masses, centres of mass and inertias (`bondsim info --json`)
            against Pinocchio's (which merges fixed links as the importer does), and the
            total mass against the URDF's links.
@@ -241,6 +245,45 @@ def main():
             col = f"tau{j['index']}_N" if j["type"] == "prismatic" else f"tau{j['index']}_Nm"
             err = max(err, np.abs(rows[col] - tau_ref[:, k]).max() / np.abs(tau_ref[:, k]).max())
         report(f"drive: efforts vs RNEA, relative to each joint's peak ({a.t_end} s)", err, 1e-6, "")
+
+    if "meshes" in checks:
+        import xml.etree.ElementTree as ET
+
+        def stl_points(path):
+            data = Path(path).read_bytes()
+            if data[:5] == b"solid" and b"facet" in data[:400]:
+                return np.array([[float(x) for x in l.split()[1:4]] for l in data.decode().splitlines()
+                                 if l.strip().startswith("vertex")])
+            count = int(np.frombuffer(data[80:84], dtype="<u4")[0])
+            rec = np.frombuffer(data[84:84 + 50 * count],
+                                dtype=np.dtype([("n", "<f4", 3), ("v", "<f4", (3, 3)), ("a", "<u2")]))
+            return rec["v"].reshape(-1, 3).astype(float)
+
+        def resolve(uri):
+            for pk in a.package:
+                name, folder = pk.split("=", 1)
+                if uri.startswith(f"package://{name}/"):
+                    return Path(folder) / uri[len(f"package://{name}/"):]
+            return Path(a.urdf).parent / uri
+
+        def mesh_of(shape):
+            m = shape.find("geometry/mesh") if shape is not None else None
+            o = shape.find("origin") if shape is not None else None
+            origin = (o.get("xyz", "0 0 0"), o.get("rpy", "0 0 0")) if o is not None else ("0 0 0", "0 0 0")
+            return (m.get("filename"), m.get("scale", "1 1 1"), origin) if m is not None else None
+
+        err, compared = 0.0, 0
+        for link in ET.parse(a.urdf).getroot().iter("link"):
+            v, c = mesh_of(link.find("visual")), mesh_of(link.find("collision"))
+            part = work / "parts" / f"{model.stem}_{link.get('name')}.stl"
+            if not (v and c and part.exists() and c[0].lower().endswith(".stl") and v[2] == c[2]
+                    and c[1] == "1 1 1" and len(link.findall("visual")) == 1):
+                continue
+            got, want = stl_points(part), stl_points(resolve(c[0]))
+            err = max(err, np.abs(got.min(0) - want.min(0)).max(), np.abs(got.max(0) - want.max(0)).max())
+            compared += 1
+        assert compared > 0, "no link has both a visual mesh and an STL collision mesh at one origin"
+        report(f"visual mesh parts vs collision meshes ({compared} links, bounding boxes)", err, 2e-3, "m")
 
     if "mass" in checks:
         # Pinocchio's inertia of each joint: the links it moves, merged through fixed joints,

@@ -132,7 +132,7 @@ Scene scene_text(const Tree& tree, const std::string& system_name, const MeshSea
             ScenePart part;
             part.name = namer.unique(stem);
             try {
-              part.soup = geometry::read_mesh(path);
+              part.soup = geometry::read_mesh(path, {.collada_keep_axes = true});
             } catch (const geometry::MeshFileError& e) {
               throw SourceError(g.where, "cannot read mesh '" + g.filename + "': " + e.what() +
                                              ", expected a mesh assimp reads (STL, DAE, OBJ, ...)");
