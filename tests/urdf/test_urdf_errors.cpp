@@ -199,3 +199,27 @@ TEST(UrdfErrors, CsvInputsNeedTheirColumns) {
       << e;
   EXPECT_FALSE(fs::exists(dir.path() / "out")) << "a failed import wrote its folder";
 }
+
+TEST(UrdfErrors, BranchingAtMovableJointsHasNoScene) {
+  TempDir dir;
+  const std::string b =
+      "  <link name=\"b\">\n"
+      "    <inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial>\n"
+      "  </link>\n";
+  write(dir.path() / "r.urdf",
+        robot(b, kJointBaseA + "  <joint name=\"jb\" type=\"continuous\"><parent link=\"base\"/><child link=\"b\"/></joint>\n"));
+  ImportOptions options;
+  options.urdf = dir.path() / "r.urdf";
+  options.out = dir.path() / "out";
+  std::string e;
+  try {
+    import_urdf(options);
+  } catch (const bondsim::SourceError& err) {
+    e = err.what();
+  }
+  EXPECT_NE(e.find("r.urdf:12:3: error: joint 'jb' branches off the chain at link 'base' (body 'base', which also "
+                   "carries joint 'ja')"),
+            std::string::npos)
+      << e;
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+}

@@ -59,8 +59,9 @@ Scene scene_text(const Tree& tree, const std::string& system_name, const MeshSea
     if (children.size() > 1) {
       const MovableJoint& j = tree.joints[children[1]];
       throw SourceError(tree.document.joints[j.urdf].where,
-                        "joint '" + j.name + "' branches off the chain at link '" + tree.bodies[b].name +
-                            "' (which also carries joint '" + tree.joints[children[0]].name +
+                        "joint '" + j.name + "' branches off the chain at link '" +
+                            tree.document.joints[j.urdf].parent + "' (body '" + tree.bodies[b].name +
+                            "', which also carries joint '" + tree.joints[children[0]].name +
                             "'), expected a serial chain of movable joints (the scene language describes one)");
     }
     chain.push_back(children[0]);
