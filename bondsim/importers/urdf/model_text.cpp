@@ -324,10 +324,10 @@ std::string model_text(const Tree& tree, const ModelNames& names, const std::vec
     const std::string i = std::to_string(j.index);
     if (prismatic(j)) {
       out << "  output q" << i << "_m = " << J[k] << ".s;\n  output v" << i << "_mps = " << J[k] << ".rate;\n";
-      out << "  output tau" << i << "_N = " << (driven ? J[k] + "_drive.e" : J[k] + ".force") << ";\n";
+      out << "  output tau" << i << "_N = " << (driven ? J[k] + "_drive.e" : J[k] + "_effort.e") << ";\n";
     } else {
       out << "  output q" << i << "_rad = " << J[k] << ".q;\n  output v" << i << "_radps = " << J[k] << ".rate;\n";
-      out << "  output tau" << i << "_Nm = " << (driven ? J[k] + "_drive.e" : J[k] + ".torque") << ";\n";
+      out << "  output tau" << i << "_Nm = " << (driven ? J[k] + "_drive.e" : J[k] + "_effort.e") << ";\n";
     }
   }
   for (std::size_t b = 1; b < tree.bodies.size(); ++b) {
