@@ -1,7 +1,7 @@
 # tests/urdf/: `bondsim import urdf`.  The errors in process (gtest); the generated
 # models and scenes through the real programs against Pinocchio (check_import.py, run
 # with ${BONDSIM_PYTHON}: .ci/install-python makes it, with pin and example-robot-data).
-add_executable(test_urdf_errors test_urdf_errors.cpp)
+add_executable(test_urdf_errors test_urdf_errors.cpp test_urdf_mesh_uri.cpp)
 target_link_libraries(test_urdf_errors PRIVATE bondsim_urdf_import GTest::gtest_main)
 bondsim_defaults(test_urdf_errors)
 gtest_discover_tests(test_urdf_errors DISCOVERY_TIMEOUT 60)

@@ -63,6 +63,19 @@ TEST(Cli, ProbeIrb1600MatchesDhAtThePapersFinalPose) {
   EXPECT_EQ(r.err, "");
 }
 
+TEST(Cli, ProbePosesFileGivesEachPoseInTurn) {
+  bt::TempDir d;
+  const fs::path poses = d.write("poses.txt", "-10\n\n0\n");
+  Outcome r = run({"probe", script("impact_pendulum_v1.scn"), "--poses", poses.string()});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, "Point1 173.648177667 984.807753012 0.000000000\nPoint1 0.000000000 1000.000000000 0.000000000\n");
+  const fs::path bad = d.write("bad.txt", "-10\n1,2\n");
+  r = run({"probe", script("impact_pendulum_v1.scn"), "--poses", bad.string()});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, "bondsim-visual: error: " + bad.string() +
+                       ":2: --pose: 2 joint values, expected 1 (one per joint of Impact_Pendulum)\n");
+}
+
 TEST(Cli, PoseBeyondALimitWarnsButStillAnswers) {
   const Outcome r = run({"probe", script("abb_irb1600_12.scn"), "--pose=0,140,0,0,0,0"});
   EXPECT_EQ(r.code, 0);
