@@ -33,7 +33,8 @@ int import_urdf_command(const ImportArgs& a) {
   if (const char* env = std::getenv("ROS_PACKAGE_PATH")) options.ros_package_path = importers::urdf::split_search_path(env);
   const auto r = importers::urdf::import_urdf(options);
   std::cout << "imported " << a.urdf << ": " << r.bodies << " bodies, " << r.independent_joints
-            << " independent joints, " << r.mimic_joints << " mimic joints, " << r.parts << " mesh parts\n"
+            << " independent joints, " << r.mimic_joints << " mimic joints, "
+            << (r.floating_base ? "a free base, " : "") << r.parts << " mesh parts\n"
             << "  model " << r.model.string() << "\n  scene " << r.scene.string() << "\n";
   return 0;
 }

@@ -15,11 +15,12 @@ function(urdf_pinocchio_test name)
   set_tests_properties(urdf_pinocchio_${name} PROPERTIES LABELS no_sanitize TIMEOUT 300)
 endfunction()
 set(fixtures ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
-# Every check on the fixtures; the CSV inputs once more on the UR5 (drive) and not again
+# Every check on the fixtures (the free base: no CSV inputs); the CSV inputs once more on the UR5 (drive) and not again
 # on the double pendulum, to keep the suite's time down.
 urdf_pinocchio_test(tilted_chain --urdf ${fixtures}/tilted_chain.urdf)
 urdf_pinocchio_test(prismatic --urdf ${fixtures}/prismatic.urdf)
 urdf_pinocchio_test(mimic --urdf ${fixtures}/mimic.urdf)
+urdf_pinocchio_test(floating --urdf ${fixtures}/floating.urdf --checks fk,passive,effort,mass)
 urdf_pinocchio_test(ur5 --example-robot-data robots/ur_description/urdf/ur5_robot.urdf
   --checks fk,passive,effort,drive,meshes,mass)
 urdf_pinocchio_test(double_pendulum --example-robot-data robots/double_pendulum_description/urdf/double_pendulum.urdf

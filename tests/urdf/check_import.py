@@ -51,8 +51,13 @@ def read_csv(path):
     return {h: data[:, k] for k, h in enumerate(header)}
 
 
-def settings(ref, q, v, tau):
+FLOATING = ["x", "y", "z", "roll", "pitch", "yaw"]
+
+
+def settings(ref, q, v, tau, base=None):
     out = []
+    if base is not None:
+        out += sum((["--set", f"floating_{c}_0={float(x)!r}"] for c, x in zip(FLOATING, base)), [])
     for k, j in enumerate(ref.independent):
         i = j["index"]
         out += ["--set", f"q{i}_0={float(q[k])!r}", "--set", f"v{i}_0={float(v[k])!r}", "--set", f"tau{i}={float(tau[k])!r}"]
@@ -70,10 +75,20 @@ def random_pose(ref, rng):
     return np.array(q)
 
 
-def script_units(ref, q):
-    """The scene's pose: every script joint (independent and mimic) in degrees or mm."""
+def random_base(ref, rng):
+    """A free base's x, y, z (m) and roll, pitch, yaw (rad; pitch away from +-90 deg)."""
+    if ref.floating is None:
+        return None
+    return np.concatenate([rng.uniform(-0.5, 0.5, 3), rng.uniform(-np.pi, np.pi, 1), rng.uniform(-1.4, 1.4, 1),
+                           rng.uniform(-np.pi, np.pi, 1)])
+
+
+def script_units(ref, q, base=None):
+    """The scene's pose: every script joint (a free base's six, the independent and mimic
+    joints) in degrees or mm."""
     full = ref.full(q)
-    return [1000 * x if j["type"] == "prismatic" else np.degrees(x) for x, j in zip(full, ref.all)]
+    head = [] if base is None else [1000 * base[0], 1000 * base[1], 1000 * base[2]] + list(np.degrees(base[[5, 4, 3]]))
+    return head + [1000 * x if j["type"] == "prismatic" else np.degrees(x) for x, j in zip(full, ref.all)]
 
 
 def main():
@@ -120,32 +135,35 @@ def main():
             failed.append(name)
 
     bodies = [b["name"] for b in info["rigid_bodies"] if b["joint"] > 0]
+    if ref.floating is not None:
+        bodies.append(next(b["name"] for b in info["rigid_bodies"] if b["joint"] == 0 and b["mass_kg"] > 0))
     if "fk" in checks:
         # The bodies: the model's initial pose, one run per pose (each a whole start-up of
         # bondsim, so fewer poses than for the probes).
         err = 0.0
         for _ in range(a.body_poses):
             q = random_pose(ref, rng)
+            base = random_base(ref, rng)
             out = work / "pose.csv"
             run([a.bondsim, "run", model, "--t-end", "0.001", "--output-interval", "0.001", "--out", out]
-                + settings(ref, q, np.zeros(ref.n), np.zeros(ref.n)))
+                + settings(ref, q, np.zeros(ref.n), np.zeros(ref.n), base))
             rows = read_csv(out)
-            want = ref.frame_origins(q, bodies)
+            want = ref.frame_origins(q, bodies, base)
             for b in bodies:
                 got = np.array([rows[f"{b}_{c}_m"][0] for c in "xyz"])
                 err = max(err, np.abs(got - want[b]).max())
         report(f"fk bodies ({len(bodies)} bodies, {a.body_poses} poses)", err, 1e-9, "m")
         # The probes: one per leaf link, at the link frame's origin; every pose in one call.
-        poses = [random_pose(ref, rng) for _ in range(a.poses)]
+        poses = [(random_pose(ref, rng), random_base(ref, rng)) for _ in range(a.poses)]
         pose_file = work / "poses.txt"
-        pose_file.write_text("".join(",".join(repr(float(x)) for x in script_units(ref, q)) + "\n" for q in poses))
+        pose_file.write_text("".join(",".join(repr(float(x)) for x in script_units(ref, q, b)) + "\n" for q, b in poses))
         lines = [l.split() for l in run([a.visual, "probe", scene, "--poses", pose_file]).split("\n") if l.strip()]
         per_pose = len(lines) // a.poses
         assert per_pose * a.poses == len(lines) and per_pose > 0, "one line per probe and pose"
         err = 0.0
-        for k, q in enumerate(poses):
+        for k, (q, b) in enumerate(poses):
             probes = lines[k * per_pose:(k + 1) * per_pose]
-            want = ref.frame_origins(q, [pr[0] for pr in probes])
+            want = ref.frame_origins(q, [pr[0] for pr in probes], b)
             for name, x, y, z in probes:
                 got = np.array([float(x), float(y), float(z)]) / 1000.0
                 err = max(err, np.abs(got - want[name]).max())
@@ -154,13 +172,19 @@ def main():
     def motion(tag, tau):
         q0 = random_pose(ref, rng) * 0.5
         v0 = rng.uniform(-0.5, 0.5, ref.n)
+        base = random_base(ref, rng)
         out = work / f"{tag}.csv"
         run([a.bondsim, "run", model, "--t-end", str(a.t_end), "--output-interval", "0.01", "--rtol", "1e-11",
-             "--atol", "1e-11", "--out", out] + settings(ref, q0, v0, tau))
+             "--atol", "1e-11", "--out", out] + settings(ref, q0, v0, tau, base))
         rows = read_csv(out)
         t = rows["t_s"]
-        q_ref, _ = ref.simulate(q0, v0, tau, t)
         err = 0.0
+        if base is None:
+            q_ref, _ = ref.simulate(q0, v0, tau, t)
+        else:
+            q_ref, p_ref = ref.simulate_floating(q0, v0, base, tau, t)
+            for k, c in enumerate("xyz"):
+                err = max(err, np.abs(rows[f"floating_{c}_m"] - p_ref[:, k]).max())
         for k, j in enumerate(ref.independent):
             col = f"q{j['index']}_m" if j["type"] == "prismatic" else f"q{j['index']}_rad"
             err = max(err, np.abs(rows[col] - q_ref[:, k]).max())

@@ -19,6 +19,8 @@ class Reference:
         self.model = pin.buildModelFromUrdf(str(urdf))
         self.data = self.model.createData()
         self.friction_speed = friction_speed
+        self.floating = next((j for j in joints if j["type"] == "floating"), None)
+        joints = [j for j in joints if j["type"] != "floating"]
         self.independent = sorted((j for j in joints if "mimic_of" not in j), key=lambda j: j["index"])
         self.all = sorted(joints, key=lambda j: j["index"])
         n, m = len(self.independent), len(self.all)
@@ -41,10 +43,17 @@ class Reference:
     def full(self, q):
         return self.G @ np.asarray(q) + self.offset
 
-    def configuration(self, q):
-        """Pinocchio's q (continuous joints take cos, sin) and the map of velocities."""
+    def configuration(self, q, base=None):
+        """Pinocchio's q (continuous joints take cos, sin; a free base x, y, z and the
+        quaternion of roll, pitch, yaw: R = Rz Ry Rx)."""
         qf = self.full(q)
         qp = pin.neutral(self.model)
+        if self.floating is not None:
+            fj = self.model.joints[self.model.getJointId(self.floating["name"])]
+            x, y, z, roll, pitch, yaw = base
+            R = pin.rpy.rpyToMatrix(roll, pitch, yaw)
+            qp[fj.idx_q:fj.idx_q + 3] = [x, y, z]
+            qp[fj.idx_q + 3:fj.idx_q + 7] = pin.Quaternion(R).coeffs()
         for angle, jid in zip(qf, self.ids):
             jm = self.model.joints[jid]
             if jm.nq == 2:
@@ -60,8 +69,8 @@ class Reference:
         pin.framesForwardKinematics(self.model, self.data, self.configuration(q))
         return self.data.oMf[self.model.getFrameId(link)].translation.copy()
 
-    def frame_origins(self, q, links):
-        pin.framesForwardKinematics(self.model, self.data, self.configuration(q))
+    def frame_origins(self, q, links, base=None):
+        pin.framesForwardKinematics(self.model, self.data, self.configuration(q, base))
         return {l: self.data.oMf[self.model.getFrameId(l)].translation.copy() for l in links}
 
     def acceleration(self, q, v, tau):
@@ -103,6 +112,45 @@ class Reference:
             v_out.append(sol.y[n:, :len(inside)].T)
             x = sol.y[:, -1]
         return np.concatenate(q_out), np.concatenate(v_out)
+
+    def simulate_floating(self, q0, v0, base0, tau, times):
+        """The free base and the joints (no mimic joints) in Pinocchio's own coordinates:
+        d/dt (p, quat) from the base's local velocity, ABA for the accelerations.
+        Returns the joints' positions and the base frame's position at the times."""
+        assert self.G.shape[0] == self.n, "mimic joints on a free base are not referenced"
+        m = self.model
+        fj = m.joints[m.getJointId(self.floating["name"])]
+        rows_q = [m.joints[jid].idx_q for jid in self.ids]
+        rows_v = self.velocity_rows()
+        assert all(m.joints[jid].nq == 1 for jid in self.ids)
+        qp0 = self.configuration(q0, base0)
+
+        def f(_t, y):
+            qp, v = y[:m.nq], y[m.nq:]
+            quat = qp[fj.idx_q + 3:fj.idx_q + 7] / np.linalg.norm(qp[fj.idx_q + 3:fj.idx_q + 7])
+            R = pin.Quaternion(quat).toRotationMatrix()
+            lin, ang = v[fj.idx_v:fj.idx_v + 3], v[fj.idx_v + 3:fj.idx_v + 6]
+            x, y_, z, w = quat
+            # quat' = quat * (0, ang) / 2, in (x, y, z, w) order.
+            dquat = 0.5 * np.array([w * ang[0] + y_ * ang[2] - z * ang[1], w * ang[1] + z * ang[0] - x * ang[2],
+                                    w * ang[2] + x * ang[1] - y_ * ang[0], -x * ang[0] - y_ * ang[1] - z * ang[2]])
+            dq = np.zeros(m.nq)
+            dq[fj.idx_q:fj.idx_q + 3] = R @ lin
+            dq[fj.idx_q + 3:fj.idx_q + 7] = dquat
+            dq[rows_q] = v[rows_v]
+            tf = np.zeros(m.nv)
+            vj = v[rows_v]
+            tf[rows_v] = tau - self.damping * vj - self.friction * vj / np.sqrt(vj**2 + self.friction_speed**2)
+            qn = qp.copy()
+            qn[fj.idx_q + 3:fj.idx_q + 7] = quat
+            return np.concatenate([dq, pin.aba(m, self.data, qn, v, tf)])
+
+        v_init = np.zeros(m.nv)
+        v_init[rows_v] = v0
+        sol = solve_ivp(f, (times[0], times[-1]), np.concatenate([qp0, v_init]), method="DOP853", t_eval=times,
+                        rtol=1e-12, atol=1e-12)
+        assert sol.success, sol.message
+        return sol.y[rows_q].T, sol.y[fj.idx_q:fj.idx_q + 3].T
 
     def rnea(self, q, v, a):
         """Joint efforts of the independent joints for a prescribed motion (mimics follow),

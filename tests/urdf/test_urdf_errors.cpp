@@ -75,6 +75,18 @@ TEST(UrdfErrors, PlanarJointIsRefused) {
   EXPECT_NE(e.find("t.urdf:7:3: error: found joint type 'planar'"), std::string::npos) << e;
 }
 
+TEST(UrdfErrors, FloatingJointOnlyAtTheRoot) {
+  const std::string b =
+      "  <link name=\"b\">\n"
+      "    <inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial>\n"
+      "  </link>\n";
+  const std::string e = error_of(robot(b, kJointBaseA +
+                                             "  <joint name=\"jf\" type=\"floating\"><parent link=\"a\"/><child link=\"b\"/></joint>\n"));
+  EXPECT_NE(e.find("t.urdf:12:3: error: found a floating joint 'jf' that is not the root link's only joint"),
+            std::string::npos)
+      << e;
+}
+
 TEST(UrdfErrors, LinkReachedTwice) {
   const std::string b = "  <link name=\"b\"/>\n";
   const std::string e = error_of(robot(b, kJointBaseA +

@@ -130,7 +130,10 @@ ImportResult import_urdf(const ImportOptions& options) {
                                std::filesystem::copy_options::overwrite_existing);
   }
   write_text(result.model, model);
-  for (const auto& j : tree.joints) (j.leader ? result.mimic_joints : result.independent_joints)++;
+  for (const auto& j : tree.joints) {
+    if (j.type != JointType::floating) (j.leader ? result.mimic_joints : result.independent_joints)++;
+  }
+  result.floating_base = tree.floating_base;
   result.bodies = tree.bodies.size();
   result.parts = scene.parts.size();
   return result;

@@ -31,6 +31,7 @@ struct ImportResult {
   std::filesystem::path scene;
   std::size_t independent_joints = 0;
   std::size_t mimic_joints = 0;
+  bool floating_base = false;
   std::size_t bodies = 0;
   std::size_t parts = 0;
 };

@@ -147,11 +147,12 @@ Tree build_tree(Document document) {
         stack.push_back({child, p.body, p.in_body * joint.origin});
         continue;
       }
-      if (joint.type == JointType::floating) {
+      if (joint.type == JointType::floating && (p.body != 0 || children.size() > 1)) {
         throw SourceError(joint.where, "found a floating joint '" + joint.name +
-                                           "', expected revolute, continuous, prismatic or fixed joints (a "
-                                           "floating base is not imported: the scene has a fixed root)");
+                                           "' that is not the root link's only joint, expected a floating joint "
+                                           "only between the root link and the base (a free base)");
       }
+      if (joint.type == JointType::floating) tree.floating_base = true;
       MovableJoint mj;
       mj.urdf = *it;
       mj.name = joint.name;
@@ -226,7 +227,7 @@ Tree build_tree(Document document) {
   }
   int next = 1;
   for (auto& mj : tree.joints) {
-    if (!mj.leader) mj.index = next++;
+    if (!mj.leader && mj.type != JointType::floating) mj.index = next++;
   }
   return tree;
 }

@@ -10,7 +10,7 @@
 // cycle); more than one root; an inertia that is not symmetric positive definite for a
 // link with mass; a body moved by a joint whose links have no mass at all (massless
 // links are merged through fixed joints, and rejected where a joint would move them);
-// a floating joint anywhere but at the root's child; a mimic joint whose leader is
+// a floating joint anywhere but as the root link's only joint (a free base); a mimic joint whose leader is
 // missing, not movable, or itself a mimic.
 
 #include <optional>
@@ -57,14 +57,14 @@ struct MovableJoint {
   std::optional<std::size_t> leader;
   double multiplier = 1.0;
   double offset = 0.0;
-  int index = 0;  // 1..n for the independent joints (URDF order), 0 for a mimic
+  int index = 0;  // 1..n for the independent joints (URDF order), 0 for a mimic or the floating joint
 };
 
 struct Tree {
   Document document;
   std::vector<Body> bodies;           // parents before children; bodies[0] is the root
   std::vector<MovableJoint> joints;   // in URDF order
-  bool floating_base = false;         // joints[0] is then the root's floating joint
+  bool floating_base = false;         // the root's only movable joint is a floating joint
   std::vector<std::size_t> independent() const;  // joints with index > 0, by index
   std::vector<std::size_t> leaf_links() const;    // links with no child link, file order
   // The body that holds a link and the link's frame in that body.

@@ -38,6 +38,11 @@ std::string rotation(const Eigen::Vector3d& a, const std::string& x) {
 }
 
 bool prismatic(const MovableJoint& j) { return j.type == JointType::prismatic; }
+bool free_base(const MovableJoint& j) { return j.type == JointType::floating; }
+
+// The floating joint's six coordinates in the script's order (x, y, z, then yaw about z,
+// pitch about the new y, roll about the newest x: R = Rz(yaw) Ry(pitch) Rx(roll)).
+const char* const kFloating[6] = {"x", "y", "z", "yaw", "pitch", "roll"};
 
 }  // namespace
 
@@ -46,7 +51,9 @@ ModelNames model_names(const Tree& tree, const std::string& model_name) {
   ModelNames names;
   names.model = identifier(model_name);
   // The generated parameters, outputs and helpers first, so that links cannot take them.
-  for (const char* word : {"gravity", "g", "friction_speed", "ring", "BodyPointOffset"}) namer.reserve(word);
+  for (const char* word : {"gravity", "g", "friction_speed", "ring", "BodyPointOffset", "floating_R", "floating_p"}) {
+    namer.reserve(word);
+  }
   for (std::size_t i = 1; i <= tree.joints.size(); ++i) {
     const std::string n = std::to_string(i);
     for (const std::string& p : {"q" + n + "_0", "v" + n + "_0", "tau" + n, "damping" + n, "friction" + n}) {
@@ -81,7 +88,7 @@ std::string model_text(const Tree& tree, const ModelNames& names, const std::vec
   std::vector<int> number_of(tree.joints.size(), 0);
   int next_mimic = n + 1;
   for (std::size_t k = 0; k < tree.joints.size(); ++k) {
-    number_of[k] = tree.joints[k].index > 0 ? tree.joints[k].index : next_mimic++;
+    number_of[k] = tree.joints[k].index > 0 ? tree.joints[k].index : free_base(tree.joints[k]) ? 0 : next_mimic++;
   }
   auto q0 = [&](const MovableJoint& j) {
     if (!j.leader) return "q" + std::to_string(j.index) + "_0";
@@ -110,6 +117,7 @@ std::string model_text(const Tree& tree, const ModelNames& names, const std::vec
       out << "  velocity " << number(j.limit->velocity) << " " << unit << "/s  effort " << number(j.limit->effort)
           << (prismatic(j) ? " N" : " N m");
     }
+    if (free_base(j)) out << "  (the free base: floating_* parameters and outputs)";
     if (j.leader) {
       out << "  mimics " << number_of[*j.leader] << " (" << tree.joints[*j.leader].name << "): q = "
           << number(j.multiplier) << " q" << number_of[*j.leader] << " + " << number(j.offset);
@@ -145,6 +153,14 @@ std::string model_text(const Tree& tree, const ModelNames& names, const std::vec
   out << "  parameter gravity = 9.81;   // m/s^2, along -z of the base frame\n";
   out << "  parameter g = [0; 0; -gravity];\n";
   out << "  parameter friction_speed = 1e-3;   // rad/s (m/s): regularisation of Coulomb friction\n";
+  if (tree.floating_base) {
+    out << "  // The free base: its frame's position (m) and roll, pitch, yaw (rad, R = Rz(yaw) Ry(pitch)\n"
+           "  // Rx(roll)) in the floating joint's frame, and its initial velocity and angular velocity\n"
+           "  // (m/s, rad/s) in that frame.\n";
+    for (const char* c : {"x", "y", "z", "roll", "pitch", "yaw", "vx", "vy", "vz", "wx", "wy", "wz"}) {
+      out << "  parameter floating_" << c << "_0 = 0;\n";
+    }
+  }
   for (std::size_t k : independent) {
     const MovableJoint& j = tree.joints[k];
     const std::string i = std::to_string(j.index);
@@ -174,7 +190,15 @@ std::string model_text(const Tree& tree, const ModelNames& names, const std::vec
     const Eigen::Matrix3d Ro = j.origin.linear();
     const Eigen::Vector3d axis_parent = Ro * j.axis;
     const std::string Rstr = is_identity(Ro) ? "" : " * " + mat(Ro);
-    if (prismatic(j)) {
+    if (free_base(j)) {
+      const std::string Ro_s = is_identity(Ro) ? "" : mat(Ro) + " * ";
+      out << "  parameter R_" << C << " = R_" << P << Rstr
+          << " * rotz(floating_yaw_0) * roty(floating_pitch_0) * rotx(floating_roll_0);\n";
+      out << "  parameter o_" << C << " = o_" << P << " + R_" << P << " * (" << vec(j.origin.translation()) << " + "
+          << Ro_s << "[floating_x_0; floating_y_0; floating_z_0]);\n";
+      out << "  parameter w_" << C << " = R_" << P << " * " << Ro_s << "[floating_wx_0; floating_wy_0; floating_wz_0];\n";
+      out << "  parameter vo_" << C << " = R_" << P << " * " << Ro_s << "[floating_vx_0; floating_vy_0; floating_vz_0];\n";
+    } else if (prismatic(j)) {
       out << "  parameter R_" << C << " = R_" << P << Rstr << ";\n";
       out << "  parameter o_" << C << " = o_" << P << " + R_" << P << " * (" << vec(j.origin.translation()) << " + "
           << vec(axis_parent) << " * (" << q0(j) << "));\n";
@@ -223,6 +247,7 @@ std::string model_text(const Tree& tree, const ModelNames& names, const std::vec
     const MovableJoint& j = tree.joints[k];
     const std::string ra = j.parent == 0 ? "" : ", RA = " + B[j.parent] + ".R";
     const Eigen::Vector3d axis_parent = j.origin.linear() * j.axis;
+    if (free_base(j)) continue;
     if (prismatic(j)) {
       out << "  PrismaticJoint " << J[k] << "(axis = " << vec(axis_parent) << ", s0 = " << q0(j) << ra << ");\n";
     } else {
@@ -235,6 +260,7 @@ std::string model_text(const Tree& tree, const ModelNames& names, const std::vec
   for (std::size_t k = 0; k < tree.joints.size(); ++k) {
     const MovableJoint& j = tree.joints[k];
     const std::string rate = J[k] + ".rate";
+    if (free_base(j)) continue;
     if (!j.leader) {
       const std::string i = std::to_string(j.index);
       std::string effort = "tau" + i;
@@ -281,6 +307,15 @@ std::string model_text(const Tree& tree, const ModelNames& names, const std::vec
     if (b == 0) {
       for (std::size_t c = 0; c < body.child_joints.size(); ++c) {
         const std::string& jn = J[body.child_joints[c]];
+        if (free_base(tree.joints[body.child_joints[c]])) {
+          // Nothing holds the free base: no force or moment at its point a; the root is unused.
+          const std::string& C = B[tree.joints[body.child_joints[c]].child];
+          out << "  Free " << P << "_end;\n  bond " << P << ".pt -> " << P << "_end.pt;\n  bond " << P << ".pr -> "
+              << P << "_end.pr;\n";
+          out << "  Se " << C << "_no_force[3](e = [0; 0; 0]);\n  Se " << C << "_no_moment[3](e = [0; 0; 0]);\n";
+          out << "  bond " << C << "_no_force -> " << C << ".a_t;\n  bond " << C << "_no_moment -> " << C << ".a_r;\n";
+          continue;
+        }
         std::string base = P;
         if (c > 0) {
           // Every point of the fixed base is still: a further joint on it gets its own anchor.
@@ -313,6 +348,7 @@ std::string model_text(const Tree& tree, const ModelNames& names, const std::vec
     }
   }
   for (std::size_t k = 0; k < tree.joints.size(); ++k) {
+    if (free_base(tree.joints[k])) continue;
     const std::string& C = B[tree.joints[k].child];
     out << "  bond " << J[k] << ".b_t -> " << C << ".a_t;\n  bond " << J[k] << ".b_r -> " << C << ".a_r;\n";
   }
@@ -329,6 +365,21 @@ std::string model_text(const Tree& tree, const ModelNames& names, const std::vec
       out << "  output q" << i << "_rad = " << J[k] << ".q;\n  output v" << i << "_radps = " << J[k] << ".rate;\n";
       out << "  output tau" << i << "_Nm = " << (driven ? J[k] + "_drive.e" : J[k] + "_effort.e") << ";\n";
     }
+  }
+  for (std::size_t k = 0; k < tree.joints.size(); ++k) {
+    const MovableJoint& j = tree.joints[k];
+    if (!free_base(j)) continue;
+    // The free base in the floating joint's frame: position and roll, pitch, yaw.
+    const std::string& C = B[j.child];
+    const std::string Rt = mat(j.origin.linear().transpose());
+    out << "  signal floating_R = " << Rt << " * " << C << ".R;\n";
+    out << "  signal floating_p = " << Rt << " * (" << C << ".r - " << C << ".R * " << vec(tree.bodies[j.child].com)
+        << " - " << vec(j.origin.translation()) << ");\n";
+    out << "  output floating_x_m = floating_p[1];\n  output floating_y_m = floating_p[2];\n"
+           "  output floating_z_m = floating_p[3];\n";
+    out << "  output floating_roll_rad = atan2(floating_R[3, 2], floating_R[3, 3]);\n";
+    out << "  output floating_pitch_rad = atan2(-floating_R[3, 1], sqrt(floating_R[1, 1]^2 + floating_R[2, 1]^2));\n";
+    out << "  output floating_yaw_rad = atan2(floating_R[2, 1], floating_R[1, 1]);\n";
   }
   for (std::size_t b = 1; b < tree.bodies.size(); ++b) {
     const std::string& C = B[b];
@@ -356,7 +407,12 @@ std::string model_text(const Tree& tree, const ModelNames& names, const std::vec
   for (std::size_t k : sends) {
     const MovableJoint& j = tree.joints[k];
     const std::string i = std::to_string(number_of[k]);
-    if (prismatic(j)) {
+    if (free_base(j)) {
+      for (int c = 0; c < 3; ++c) out << "    send floating_" << kFloating[c] << "_mm = 1000 * floating_p[" << c + 1 << "];\n";
+      out << "    send floating_yaw_rad = atan2(floating_R[2, 1], floating_R[1, 1]);\n";
+      out << "    send floating_pitch_rad = atan2(-floating_R[3, 1], sqrt(floating_R[1, 1]^2 + floating_R[2, 1]^2));\n";
+      out << "    send floating_roll_rad = atan2(floating_R[3, 2], floating_R[3, 3]);\n";
+    } else if (prismatic(j)) {
       out << "    send q" << i << "_mm = 1000 * " << J[k] << ".s;\n";
     } else {
       out << "    send q" << i << "_rad = " << J[k] << ".q;\n";

@@ -66,11 +66,20 @@ Scene scene_text(const Tree& tree, const std::string& system_name, const MeshSea
     }
     chain.push_back(children[0]);
     b = tree.joints[children[0]].child;
-    scene_body[b] = static_cast<int>(chain.size());
+  }
+  // Script body numbers: a floating joint is six script joints (x, y, z slides, then yaw
+  // about z, pitch about y, roll about x) whose last body is the base.
+  int script_joints = 0;
+  for (std::size_t k : chain) {
+    script_joints += tree.joints[k].type == JointType::floating ? 6 : 1;
+    scene_body[tree.joints[k].child] = script_joints;
   }
 
   std::vector<JointFrame> frames(tree.bodies.size());
-  for (std::size_t b = 1; b < tree.bodies.size(); ++b) frames[b] = joint_frame(tree.joints[*tree.bodies[b].joint].axis);
+  for (std::size_t b = 1; b < tree.bodies.size(); ++b) {
+    const MovableJoint& j = tree.joints[*tree.bodies[b].joint];
+    if (j.type != JointType::floating) frames[b] = joint_frame(j.axis);
+  }
 
   Namer namer;
   const std::string sys = namer.unique(system_name);
@@ -81,6 +90,7 @@ Scene scene_text(const Tree& tree, const std::string& system_name, const MeshSea
   out << "Robot " << sys << " (euler -90.0 -90.0 90.0)\n";
   std::vector<std::string> maximum;
   bool all_limited = true;
+  int number_in_script = 0;
   for (std::size_t n = 0; n < chain.size(); ++n) {
     const MovableJoint& j = tree.joints[chain[n]];
     const JointFrame& prev = frames[j.parent];
@@ -88,8 +98,18 @@ Scene scene_text(const Tree& tree, const std::string& system_name, const MeshSea
     Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
     offset.linear() = prev.A.transpose() * j.origin.linear() * f.A;
     offset.translation() = prev.A.transpose() * j.origin.translation();
+    if (j.type == JointType::floating) {
+      const char* motions[6] = {" prismatic x", " prismatic y", " prismatic z",
+                                " revolute z",  " revolute y",  " revolute x"};
+      for (int c = 0; c < 6; ++c) {
+        out << "  Joint " << ++number_in_script << (c == 0 ? transform(offset) : "") << motions[c] << "\n";
+      }
+      all_limited = false;
+      continue;
+    }
     const bool p = j.type == JointType::prismatic;
-    out << "  Joint " << n + 1 << transform(offset) << (p ? " prismatic " : " revolute ") << f.axis << "\n";
+    out << "  Joint " << ++number_in_script << transform(offset) << (p ? " prismatic " : " revolute ") << f.axis
+        << "\n";
     if (j.limit && j.type != JointType::continuous) {
       const double m = std::max(std::abs(j.limit->lower), std::abs(j.limit->upper));
       if (m > 0.0) {

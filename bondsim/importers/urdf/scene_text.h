@@ -11,6 +11,8 @@
 // offset and the inverse into the placement of the body's geometry).  The language
 // describes a serial chain (joint k moves everything after it), so a tree that branches
 // at movable joints has no script: a SourceError at the joint that leaves the chain.
+// A floating joint (a free base) is six script joints: slides along x, y, z, then turns
+// about z, y, x (yaw, pitch, roll: R = Rz Ry Rx), which the model sends.
 // The script's joints are the chain's movable joints from the root: the independent
 // ones and, where the URDF has them, its mimic joints (the model sends their values,
 // which follow the leader; the language has no joint that follows another).
