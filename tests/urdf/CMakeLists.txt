@@ -3,6 +3,7 @@
 # with ${BONDSIM_PYTHON}: .ci/install-python makes it, with pin and example-robot-data).
 add_executable(test_urdf_errors test_urdf_errors.cpp test_urdf_mesh_uri.cpp)
 target_link_libraries(test_urdf_errors PRIVATE bondsim_urdf_import GTest::gtest_main)
+target_compile_definitions(test_urdf_errors PRIVATE BONDSIM_URDF_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 bondsim_defaults(test_urdf_errors)
 gtest_discover_tests(test_urdf_errors DISCOVERY_TIMEOUT 60)
 

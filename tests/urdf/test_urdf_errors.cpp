@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "bondsim/importers/urdf/import_urdf.h"
@@ -234,4 +235,25 @@ TEST(UrdfErrors, BranchingAtMovableJointsHasNoScene) {
             std::string::npos)
       << e;
   EXPECT_FALSE(fs::exists(dir.path() / "out"));
+}
+
+// The success path end to end (so that the sanitizer build runs the writers too): every
+// fixture imports, with its files in place; the contents are checked against Pinocchio by
+// check_import.py.
+TEST(UrdfImport, FixturesWriteModelSceneAndParts) {
+  TempDir dir;
+  for (const char* name : {"tilted_chain", "prismatic", "mimic", "floating"}) {
+    ImportOptions options;
+    options.urdf = fs::path(BONDSIM_URDF_FIXTURES) / (std::string(name) + ".urdf");
+    options.out = dir.path() / name;
+    const ImportResult r = import_urdf(options);
+    EXPECT_TRUE(fs::is_regular_file(r.model)) << name;
+    EXPECT_TRUE(fs::is_regular_file(r.scene)) << name;
+    EXPECT_EQ(fs::exists(options.out / "parts"), r.parts > 0) << name;
+  }
+  std::ifstream scene(dir.path() / "tilted_chain" / "tilted_chain.scn");
+  const std::string text((std::istreambuf_iterator<char>(scene)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("Part tilted_chain_link3_2 scale 1000;"), std::string::npos) << text;
+  EXPECT_NE(text.find("Probe tip tilted_chain#3"), std::string::npos) << text;
+  EXPECT_TRUE(fs::is_regular_file(dir.path() / "tilted_chain" / "parts" / "tilted_chain_link3_2.stl"));
 }
