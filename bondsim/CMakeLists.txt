@@ -4,6 +4,7 @@
 #   sinks/ results (CSV, IPC)                multibody/ mesh builtins, body info
 #   plot/  PNG plots of results              cli/   the `bondsim` program
 #   fmi/   FMI 2.0 co-simulation export (the FMU library, modelDescription.xml)
+#   importers/urdf/  URDF -> model and scene (`bondsim import urdf`)
 add_subdirectory(dae)
 add_subdirectory(lang)
 add_subdirectory(graph)
@@ -12,4 +13,5 @@ add_subdirectory(solve)
 add_subdirectory(sinks)
 add_subdirectory(plot)
 add_subdirectory(fmi)
+add_subdirectory(importers/urdf)
 add_subdirectory(cli)

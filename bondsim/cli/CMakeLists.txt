@@ -18,9 +18,11 @@ add_executable(bondsim
   part_recorder.cpp
   zip_archive.cpp
   cmd_export.cpp
+  cmd_import.cpp
 )
 target_link_libraries(bondsim PRIVATE bondsim_graph bondsim_dae bondsim_solve bondsim_sinks bondsim_ipc_exchange
-  bondsim_plot bondsim_multibody_builtins bondsim_fmi_model bondsim_layout PkgConfig::LIBZIP CLI11::CLI11)
+  bondsim_plot bondsim_multibody_builtins bondsim_fmi_model bondsim_layout bondsim_urdf_import PkgConfig::LIBZIP
+  CLI11::CLI11)
 # `bondsim export fmu` copies the FMU library beside the program into each FMU.
 if(TARGET bondsim_fmu)
   add_dependencies(bondsim bondsim_fmu)
