@@ -3,6 +3,7 @@
 #   mesh/    primitives, part loading (assimp)         render/ OSMesa + OpenGL, camera
 #   image/   PNG encoding (libpng), off the render thread
 #   serve/   the co-simulation server's work (probes, frame schedule, render thread)
+#   view/    the browser viewer: HTTP + WebSocket (Beast), the page (three.js)
 #   cli/     the `bondsim-visual` program
 add_subdirectory(image)
 add_subdirectory(render)
@@ -10,4 +11,5 @@ add_subdirectory(mesh)
 add_subdirectory(script)
 add_subdirectory(scene)
 add_subdirectory(serve)
+add_subdirectory(view)
 add_subdirectory(cli)

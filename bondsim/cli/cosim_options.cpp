@@ -25,6 +25,10 @@ void add_cosim_options(CLI::App& sub, CosimArgs& a) {
       ->check(CLI::PositiveNumber)
       ->needs(with);
   sub.add_option("--size", a.size, "with --with-visual: frame size (default 640x480)")->type_name("WxH")->needs(with);
+  sub.add_option("--view", a.view,
+                 "with --with-visual: the visualizer also serves the browser viewer on [HOST:]PORT (docs/viewer.md)")
+      ->type_name("[HOST:]PORT")
+      ->needs(with);
   sub.add_option("--visual-option", a.visual_options,
                  "with --with-visual: one more argument for `bondsim-visual serve` (repeatable), "
                  "e.g. --visual-option=--azimuth=30")

@@ -3,7 +3,7 @@
 //   --visual [NAME | HOST:PORT]   join a running `bondsim-visual serve` (no value: the
 //                                 model's ipc server field, else a pipe named after the model)
 //   --with-visual SCRIPT          start `bondsim-visual serve SCRIPT` for this run, over pipes
-//     [--frames DIR --fps N --size WxH --visual-option ARG...]   passed on to it
+//     [--frames DIR --fps N --size WxH --view [HOST:]PORT --visual-option ARG...]   passed on to it
 //   --exchange lockstep|streaming, --on-visual-loss stop|continue,
 //   --visual-timeout S (connect and each reply), --window N (streaming)
 
@@ -21,6 +21,7 @@ struct CosimArgs {
   std::string frames;
   double fps = 25.0;
   std::string size;
+  std::string view;  // --view [HOST:]PORT: the visualizer's browser viewer
   std::vector<std::string> visual_options;
   std::string exchange = "lockstep";
   std::string on_loss = "stop";

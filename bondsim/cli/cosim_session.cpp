@@ -45,6 +45,7 @@ CosimSession::CosimSession(const CosimArgs& args, const std::string& model_file,
     std::vector<std::string> argv{"serve", args.with_visual, "--pipe", pipe};
     if (!args.frames.empty()) argv.insert(argv.end(), {"--frames", args.frames, "--fps", std::to_string(args.fps)});
     if (!args.size.empty()) argv.insert(argv.end(), {"--size", args.size});
+    if (!args.view.empty()) argv.insert(argv.end(), {"--view", args.view});
     argv.insert(argv.end(), args.visual_options.begin(), args.visual_options.end());
     process_ = std::make_unique<VisualProcess>(find_visual_executable(), argv);
     std::cerr << "bondsim: started bondsim-visual (pid " << process_->pid() << ") on pipe '" << pipe << "'"

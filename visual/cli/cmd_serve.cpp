@@ -1,5 +1,6 @@
 // `bondsim-visual serve SCRIPT --pipe NAME | --listen [HOST:]PORT [--frames DIR --fps N]
-//  [--persist] [--token T] [--size WxH and the render command's camera options]`:
+//  [--persist] [--token T] [--view [HOST:]PORT] [--size WxH and the render command's
+//  camera options]`:
 // the visualizer's side of a co-simulation (docs/cosimulation.md).  It offers the
 // script's joints and probes in the handshake, answers every STATE with the probes at
 // those joint values, renders a frame every 1/fps of simulated time, and ends with the
@@ -17,6 +18,7 @@
 #include "visual/cli/commands.h"
 #include "visual/cli/scene_options.h"
 #include "visual/cli/view_options.h"
+#include "visual/cli/viewer_setup.h"
 #include "visual/render/scene_bounds.h"
 #include "visual/serve/scene_service.h"
 #include "visual/serve/workspace_bounds.h"
@@ -33,6 +35,7 @@ struct ServeCommandOptions {
   double fps = 25.0;
   bool persist = false;
   double idle_timeout = 0.0;
+  std::string view_listen;  // --view [HOST:]PORT; empty: no browser viewer
   ViewOptions view;
 };
 
@@ -61,10 +64,23 @@ int serve(const ServeCommandOptions& o) {
     settings.fps = o.fps;
     settings.pipeline = pipeline_settings(scene, o);
   }
+  std::unique_ptr<ViewServer> viewer;
+  if (!o.view_listen.empty()) {
+    // The page's default camera is the frames': around the reachable workspace, the grid
+    // under the initial pose.
+    const Eigen::AlignedBox3d initial = SceneBounds(scene).at(viewer_body_poses(scene, initial_pose(scene)));
+    viewer = ViewServer::live(scene, viewer_setup_from(o.view, ViewMode::Live, reachable_workspace(scene).sphere, initial),
+                              viewer_server_options(o.view_listen, o.token, "bondsim-visual serve"));
+    settings.on_state = [v = viewer.get()](std::size_t session, std::size_t states, const ipc::State& s) {
+      v->publish(session, states, s.t, s.values);
+    };
+  }
   SceneService service(scene, settings);
 
   ipc::ServerOptions server_options;
-  server_options.offer = service.offer(o.token);
+  // The token guards TCP clients; over the pipes (this computer's user only) it is the
+  // browser viewer's alone.
+  server_options.offer = service.offer(o.pipe.empty() ? o.token : std::string());
   server_options.persist = o.persist;
   if (o.idle_timeout > 0.0)
     server_options.idle_timeout = std::chrono::milliseconds(static_cast<long long>(o.idle_timeout * 1000.0));
@@ -77,7 +93,11 @@ int serve(const ServeCommandOptions& o) {
   // A machine-readable line for scripts and tests: the server accepts clients from now on.
   std::cout << "ready " << (o.pipe.empty() ? "tcp " + std::to_string(server->port()) : "pipe " + o.pipe)
             << std::endl;
+  if (viewer) std::cout << "view " << viewer->url() << std::endl;
   const ipc::SessionSummary end = server->wait();
+  // The browsers get the last pose and a close saying the run ended; a browser that
+  // does not take them within the grace period is left behind.
+  if (viewer) viewer->finish(std::chrono::milliseconds(1000));
   if (end.end == ipc::SessionEnd::Stopped && service.sessions() == 0) {
     std::cerr << "bondsim-visual serve: " << end.message << '\n';
     return 1;
@@ -106,9 +126,14 @@ void add_serve_command(CLI::App& app, int& exit_code) {
       sub->add_option("--listen", o->listen,
                       "serve on TCP [HOST:]PORT (127.0.0.1 unless HOST is given; port 0: any free port)")
           ->type_name("[HOST:]PORT");
-  sub->add_option("--token", o->token,
-                  "TCP: the shared token a client must send (default $BONDSIM_TOKEN; required beyond loopback)")
-      ->needs(listen);
+  CLI::Option* token = sub->add_option(
+      "--token", o->token,
+      "TCP and --view: the shared token a client or browser must give (default $BONDSIM_TOKEN; required beyond "
+      "loopback)");
+  CLI::Option* view_listen =
+      sub->add_option("--view", o->view_listen,
+                      "also serve the browser viewer on [HOST:]PORT (127.0.0.1 unless HOST is given; 0: any free port)")
+          ->type_name("[HOST:]PORT");
   CLI::Option* frames =
       sub->add_option("--frames", o->frames, "write frame_00000.png, ... here (created if missing)")->type_name("DIR");
   sub->add_option("--fps", o->fps, "frames per second of simulated time (default 25)")
@@ -122,9 +147,11 @@ void add_serve_command(CLI::App& app, int& exit_code) {
   const ViewOptionHandles view = add_view_options(*sub, o->view);
   view.encoder_threads->needs(frames);
   pipe->excludes(listen);
-  sub->callback([o, pipe, listen, &exit_code] {
+  sub->callback([o, pipe, listen, token, view_listen, &exit_code] {
     if (!*pipe && !*listen)
       throw std::runtime_error("serve: no endpoint, expected --pipe NAME or --listen [HOST:]PORT");
+    if (*token && !*listen && !*view_listen)
+      throw std::runtime_error("serve: --token is for --listen or --view, expected one of them");
     exit_code = serve(*o);
   });
 }

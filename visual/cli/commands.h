@@ -16,5 +16,7 @@ void add_contacts_command(CLI::App& app);  // cmd_contacts.cpp: contact points a
 void add_render_command(CLI::App& app);  // cmd_render.cpp (visual-render): PNG frames
 // cmd_serve.cpp (cosim): the co-simulation server; its exit status goes to exit_code.
 void add_serve_command(CLI::App& app, int& exit_code);
+// cmd_view.cpp: a finished run replayed in the browser viewer.
+void add_view_command(CLI::App& app, int& exit_code);
 
 }  // namespace bondsim::visual::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   cli::add_render_command(app);
   int exit_code = 0;  // set by subcommands that end with a status of their own
   cli::add_serve_command(app, exit_code);
+  cli::add_view_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

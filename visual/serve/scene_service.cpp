@@ -92,6 +92,7 @@ ipc::ProbeReply SceneService::answer(const ipc::State& state, std::span<const st
     }
   }
   ++states_;
+  if (settings_.on_state) settings_.on_state(sessions_, states_, state);
   report_progress(state.t, false);
   return reply;
 }

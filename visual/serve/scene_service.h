@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <optional>
@@ -38,6 +39,9 @@ struct ServeSettings {
   double fps = 25.0;
   FramePipelineSettings pipeline;    // used when frames_dir is set
   std::ostream* progress = nullptr;  // about once a second and at each session's end
+  // Called on the session thread after each answer, with the session's number (1, 2, ...)
+  // and the STATEs answered in it: what the browser viewer shows (it must not block).
+  std::function<void(std::size_t session, std::size_t states, const ipc::State& state)> on_state;
 };
 
 class SceneService {

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Browser viewer benchmark (docs/viewer.md): whole processes on the IRB 1600 main job's
+# co-simulation (25 s, 625 frames at 640x480, the main job's camera), medians of REPS
+# interleaved rounds:
+#   without a browser      bondsim run --with-visual SCRIPT --frames ...  (the baseline)
+#   with a browser         the same with --view 0 and a headless Chromium page attached
+#                          from the moment the visualizer prints its URL
+# and, from the attached pages: bytes per pose update (WebSocket payload), pose updates
+# per second, and the delay from a STATE's arrival in the visualizer to the browser's
+# drawing of its pose (median, 90th percentile).
+# Targets: ratio <= 1.05, delay median <= 50 ms.
+#   bench/view/run.sh [BUILD_DIR] [--reps N]        (BUILD_DIR default build/release)
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+build=$root/build/release
+reps=5
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --reps) reps=$2; shift 2 ;;
+    *) build=$1; shift ;;
+  esac
+done
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+fi
+cmake --build "$build" -j "${BONDSIM_JOBS:-2}" --target bondsim bondsim-visual view_test_npm >&2
+BONDSIM_EXE=$build/bondsim/cli/bondsim \
+BONDSIM_VISUAL_EXE=$build/visual/cli/bondsim-visual \
+BONDSIM_SOURCE_DIR=$root \
+BONDSIM_PLAYWRIGHT_CORE=$build/tests/view/npm/node_modules/playwright-core \
+  exec node "$root/bench/view/bench_view.mjs" "$reps"
