@@ -2,9 +2,11 @@
 # Browser viewer benchmark (docs/viewer.md): whole processes on the IRB 1600 main job's
 # co-simulation (25 s, 625 frames at 640x480, the main job's camera), medians of REPS
 # interleaved rounds:
-#   without a browser      bondsim run --with-visual SCRIPT --frames ...  (the baseline)
-#   with a browser         the same with --view 0 and a headless Chromium page attached
-#                          from the moment the visualizer prints its URL
+#   without a browser      bondsim-visual serve SCRIPT --pipe P --frames ... and
+#                          bondsim run MODEL --visual P  (the baseline)
+#   with a browser         the same with serve --view 0 and a headless Chromium page
+#                          attached before the run starts
+# (each timed from the run's start to the end of both processes),
 # and, from the attached pages: bytes per pose update (WebSocket payload), pose updates
 # per second, and the delay from a STATE's arrival in the visualizer to the browser's
 # drawing of its pose (median, 90th percentile).
