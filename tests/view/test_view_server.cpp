@@ -54,11 +54,11 @@ struct ViewServerSockets : ::testing::Test {
 };
 
 http::response<http::string_body> get(net::io_context& io, std::uint16_t port, const std::string& target,
-                                      http::verb verb = http::verb::get) {
+                                      http::verb verb = http::verb::get, std::string host = "") {
   beast::tcp_stream s(io);
   s.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
   http::request<http::empty_body> req(verb, target, 11);
-  req.set(http::field::host, "127.0.0.1:" + std::to_string(port));
+  req.set(http::field::host, host.empty() ? "127.0.0.1:" + std::to_string(port) : host);
   http::write(s, req);
   beast::flat_buffer b;
   http::response<http::string_body> res;
@@ -109,12 +109,16 @@ TEST_F(ViewServerSockets, FilesNotFoundAndRefusals) {
   EXPECT_EQ(get(io, port, "/../index.html").result(), http::status::not_found);
   EXPECT_EQ(get(io, port, "/", http::verb::post).result(), http::status::method_not_allowed);
   EXPECT_EQ(get(io, port, "/ws").result(), http::status::upgrade_required);
+  EXPECT_EQ(get(io, port, "/", http::verb::get, "localhost:" + std::to_string(port)).result(), http::status::ok);
+  // A name that resolves here by someone else's doing (DNS rebinding) is refused.
+  EXPECT_EQ(get(io, port, "/", http::verb::get, "evil.example:" + std::to_string(port)).result(),
+            http::status::forbidden);
   // An upgrade without Sec-WebSocket-Key: Beast refuses the handshake with 400.
   {
     beast::tcp_stream s(io);
     s.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
     http::request<http::empty_body> req(http::verb::get, "/ws", 11);
-    req.set(http::field::host, "x");
+    req.set(http::field::host, "127.0.0.1");
     req.set(http::field::connection, "upgrade");
     req.set(http::field::upgrade, "websocket");
     http::write(s, req);

@@ -329,6 +329,10 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return;
     }
     const bool private_path = path == "/ws" || path == "/" || path == "/index.html";
+    if (private_path && !host_ok(req[http::field::host])) {
+      respond(http::status::forbidden, "expected a loopback Host (127.0.0.1, localhost or [::1])\n", version, false);
+      return;
+    }
     if (private_path && !token_ok(target)) {
       respond(http::status::forbidden, "this viewer needs its token: open the page with ?token=TOKEN\n", version, false);
       return;
@@ -369,6 +373,16 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     res->body() = req.method() == http::verb::head ? std::string() : body.str();
     res->prepare_payload();
     send(res);
+  }
+
+  // Without a token the viewer is on loopback; a Host naming anything else is a page
+  // elsewhere that made its own name resolve here (DNS rebinding), not this computer's user.
+  bool host_ok(beast::string_view host) const {
+    if (!server_.options.token.empty()) return true;
+    const std::string h(host);
+    const std::size_t colon = h.rfind(':');
+    const std::string name = colon != std::string::npos && h.find(']', colon) == std::string::npos ? h.substr(0, colon) : h;
+    return name == "127.0.0.1" || name == "localhost" || name == "[::1]";
   }
 
   bool token_ok(std::string_view target) const {
