@@ -74,6 +74,22 @@ try {
   check(b.iou >= 0.95 && b.coverA > 0.02, `silhouette IoU ${b.iou.toFixed(4)} >= 0.95 against render --pose`);
   check(p2.errors.length === 0 && p3.errors.length === 0, 'no console errors with URL parameters');
 
+  // The replay controls: play advances the time, pause holds it, the slider seeks.
+  await page.click('#play');
+  await waitUntil(page, () => window.bondsimView.t > 0.05);
+  await page.click('#play');
+  const held = await page.evaluate(() => new Promise((resolve) => {
+    const t = window.bondsimView.t; // a few frames later it is the same
+    let n = 0;
+    const f = () => (++n < 10 ? requestAnimationFrame(f) : resolve([t, window.bondsimView.t]));
+    requestAnimationFrame(f);
+  }));
+  check(held[0] > 0 && held[0] === held[1], `play advances the time and pause holds it (${held})`);
+  await page.selectOption('#speed', '4');
+  await page.$eval('#slider', (el) => { el.value = '0.75'; el.dispatchEvent(new Event('input')); });
+  await waitUntil(page, () => window.bondsimView.t === 0.75);
+  check(page.errors.length === 0, 'the slider seeks to 0.75 s');
+
   if (process.env.BONDSIM_VIEW_SCREENSHOT) {
     const p4 = await openPage(browser, `${url}${url.includes('?') ? '&' : '?'}t=0.5&azimuth=30&elevation=20&grid=1`);
     await waitUntil(p4, () => window.bondsimReady === true);
@@ -81,6 +97,26 @@ try {
     console.log(`wrote ${process.env.BONDSIM_VIEW_SCREENSHOT}`);
   }
   void shot;
+
+  // A contact scene: arrows while the rim is in the ground (the V1 contact pendulum
+  // at -11 deg), none far from it (40 deg).
+  const pcsv = path.join(dir, 'p.csv');
+  fs.writeFileSync(pcsv, `t_s,q1_rad\n0,${deg(40)}\n1,${deg(-11)}\n`);
+  const contact = new Child(env.visual, ['view', path.join(env.source, 'scripts/impact_pendulum_v1_contact.scn'),
+                                         '--trajectory', pcsv, '--view', '0']);
+  try {
+    const [, curl] = await contact.waitFor(/^view (\S+)$/m);
+    const counts = [];
+    for (const t of ['0', '1']) {
+      const p = await openPage(browser, `${curl}${curl.includes('?') ? '&' : '?'}t=${t}`);
+      await waitUntil(p, () => window.bondsimReady === true);
+      counts.push(await p.evaluate(() => window.bondsimView.contacts));
+      check(p.errors.length === 0, `contact scene at t = ${t}: no console errors`);
+    }
+    check(counts[0] === 0 && counts[1] > 0, `contact arrows only in contact (${counts})`);
+  } finally {
+    contact.kill('SIGTERM');
+  }
 } finally {
   await browser.close();
   server.kill('SIGTERM');

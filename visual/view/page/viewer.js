@@ -33,7 +33,7 @@ function vectorParam(name) {
 
 const view = {
   ready: false, connected: false, ended: false, closeCode: undefined, closeReason: '',
-  posesReceived: 0, posesDrawn: 0, t: undefined, q: [], states: 0, session: 0,
+  posesReceived: 0, posesDrawn: 0, t: undefined, q: [], states: 0, session: 0, contacts: 0,
   delays: [],                 // ms from each drawn pose's STATE (live) to its drawing
   poseBytes: 0,               // the last pose message's size
   firstPoseMs: undefined, lastPoseMs: undefined,  // performance.now() at the first and last pose
@@ -177,6 +177,7 @@ function onPose(buffer) {
   view.t = pose.t;
   view.q = pose.q;
   view.states = pose.states;
+  view.contacts = pose.contacts.length;
   view.session = pose.session;
   latest = pose;
   applyPose(pose);
