@@ -36,6 +36,7 @@ struct ServeCommandOptions {
   bool persist = false;
   double idle_timeout = 0.0;
   std::string view_listen;  // --view [HOST:]PORT; empty: no browser viewer
+  double view_rate = ViewServerOptions{}.max_rate_hz;
   ViewOptions view;
 };
 
@@ -69,8 +70,10 @@ int serve(const ServeCommandOptions& o) {
     // The page's default camera is the frames': around the reachable workspace, the grid
     // under the initial pose.
     const Eigen::AlignedBox3d initial = SceneBounds(scene).at(viewer_body_poses(scene, initial_pose(scene)));
+    ViewServerOptions vo = viewer_server_options(o.view_listen, o.token, "bondsim-visual serve");
+    vo.max_rate_hz = o.view_rate;
     viewer = ViewServer::live(scene, viewer_setup_from(o.view, ViewMode::Live, reachable_workspace(scene).sphere, initial),
-                              viewer_server_options(o.view_listen, o.token, "bondsim-visual serve"));
+                              std::move(vo));
     settings.on_state = [v = viewer.get()](std::size_t session, std::size_t states, const ipc::State& s) {
       v->publish(session, states, s.t, s.values);
     };
@@ -134,6 +137,9 @@ void add_serve_command(CLI::App& app, int& exit_code) {
       sub->add_option("--view", o->view_listen,
                       "also serve the browser viewer on [HOST:]PORT (127.0.0.1 unless HOST is given; 0: any free port)")
           ->type_name("[HOST:]PORT");
+  sub->add_option("--view-rate", o->view_rate, "with --view: pose updates per second per browser, at most (default 60)")
+      ->check(CLI::Range(0.1, 1000.0))
+      ->needs(view_listen);
   CLI::Option* frames =
       sub->add_option("--frames", o->frames, "write frame_00000.png, ... here (created if missing)")->type_name("DIR");
   sub->add_option("--fps", o->fps, "frames per second of simulated time (default 25)")
