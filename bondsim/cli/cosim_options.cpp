@@ -40,6 +40,11 @@ void add_cosim_options(CLI::App& sub, CosimArgs& a) {
   sub.add_option("--visual-timeout", a.timeout_s,
                  "seconds to wait for the visualizer to appear and for each answer (default 5)")
       ->check(CLI::PositiveNumber);
+  sub.add_flag("--without-contacts", a.without_contacts,
+               "run a model that receives contact pairs without a visualizer: no contact force, the "
+               "received columns NaN (refused otherwise)")
+      ->excludes(visual)
+      ->excludes(with);
   sub.add_option("--window", a.window, "streaming: STATEs in flight at most (default 64)")->check(CLI::Range(1, 100000));
 }
 

@@ -6,6 +6,8 @@
 //     [--frames DIR --fps N --size WxH --visual-option ARG...]   passed on to it
 //   --exchange lockstep|streaming, --on-visual-loss stop|continue,
 //   --visual-timeout S (connect and each reply), --window N (streaming)
+//   --without-contacts            run a model that receives contacts with no visualizer
+//                                 (refused otherwise: its contact forces would be zero)
 
 #include <CLI/CLI.hpp>
 #include <cstddef>
@@ -26,6 +28,7 @@ struct CosimArgs {
   std::string on_loss = "stop";
   double timeout_s = 5.0;
   std::size_t window = 64;
+  bool without_contacts = false;
 
   bool wanted() const { return visual_given || !with_visual.empty(); }
 };

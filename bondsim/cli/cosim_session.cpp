@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <iostream>
 
+#include "bondsim/dae/contact_signals.h"
 #include "diagnostics/source_error.h"
 #include "ipc/session/endpoint.h"
 
@@ -20,12 +21,32 @@ constexpr std::chrono::seconds kExitTimeout{60};
 
 std::chrono::milliseconds millis(double s) { return std::chrono::milliseconds(static_cast<long long>(s * 1000.0)); }
 
+// Without a visualizer the received contact signals keep their initial values, so a
+// contact component driven by them gives no force at all: the bodies would pass through
+// each other with nothing said.  A run like that is refused at the first pair's
+// `receive contact` statement unless --without-contacts asks for it.
+void refuse_unanswered_contacts(const dae::IndexOneDae& m) {
+  if (!m.ipc || m.ipc->contacts.empty()) return;
+  const std::string& pair = m.ipc->contacts.front();
+  SourceLoc where = m.ipc->where;
+  for (const dae::Input& in : m.inputs)
+    if (in.name == pair + std::string(dae::kContactSignalSuffixes[0])) where = in.where;
+  throw SourceError(where,
+                    "found 'receive contact " + pair +
+                        ";' with no visualizer to answer it, expected --with-visual SCRIPT or --visual "
+                        "[NAME|HOST:PORT] (without the scene's geometry the contact gives no force; "
+                        "--without-contacts runs it so, the received columns NaN)");
+}
+
 }  // namespace
 
 CosimSession::CosimSession(const CosimArgs& args, const std::string& model_file, const dae::CompiledDae& model,
                            const solve::SolverOptions& options)
     : args_(args), model_(model) {
-  if (!args.wanted()) return;
+  if (!args.wanted()) {
+    if (!args.without_contacts) refuse_unanswered_contacts(model.dae());
+    return;
+  }
   const dae::IndexOneDae& m = model.dae();
   if (!m.ipc)
     throw SourceError(SourceLoc{model_file, 0, 0},

@@ -2,12 +2,14 @@
 // has `receive contact Tip;`, with `bondsim-visual serve` of
 // scripts/impact_pendulum_v1_contact.scn as its child, over named pipes.  Every row's
 // received contact is checked against the closed form of the rod's end disc against the
-// ground face, computed from that row's own joint angle; without a visualizer the
-// columns are NaN; a scene without the pair refuses the run, naming it.
+// ground face, computed from that row's own joint angle; without a visualizer the run
+// is refused at the `receive contact` statement unless --without-contacts is given (the
+// columns then NaN); a scene without the pair refuses the run, naming it.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "tests/cosim/cosim_support.h"
 
@@ -84,9 +86,23 @@ TEST(CosimContacts, ReceivedDistanceIsTheClosedFormOfTheSameRow) {
   EXPECT_LT(worst_normal, 1e-8) << "worst normal error while apart";
 }
 
-TEST(CosimContacts, WithoutAVisualizerTheContactColumnsAreNaN) {
+// Without a visualizer the contact would give no force: refused, at the statement.
+TEST(CosimContacts, WithoutAVisualizerTheRunIsRefusedAtTheContactStatement) {
   ct::TempDir d;
+  std::ofstream(d / "r.csv") << "earlier results\n";
   auto run = ct::start_bondsim(d, "run", {"run", kModel, "--out", d / "r.csv"});
+  EXPECT_EQ(run->exit_code(), 1);
+  EXPECT_NE(run->err().find(kModel + ":13:21: error: found 'receive contact Tip;' with no visualizer to answer "
+                                     "it, expected --with-visual SCRIPT or --visual"),
+            std::string::npos)
+      << run->err();
+  EXPECT_NE(run->err().find("--without-contacts"), std::string::npos) << run->err();
+  EXPECT_EQ(ct::slurp(d / "r.csv"), "earlier results\n") << "refused before the results file is made";
+}
+
+TEST(CosimContacts, WithoutContactsAskedForTheContactColumnsAreNaN) {
+  ct::TempDir d;
+  auto run = ct::start_bondsim(d, "run", {"run", kModel, "--without-contacts", "--out", d / "r.csv"});
   ASSERT_EQ(run->exit_code(), 0) << run->err();
   const auto t = bondsim::plot::read_csv(d / "r.csv");
   ASSERT_EQ(t.rows(), 101u);
@@ -94,6 +110,11 @@ TEST(CosimContacts, WithoutAVisualizerTheContactColumnsAreNaN) {
     const std::size_t c = ct::column(t, name);
     for (std::size_t r = 0; r < t.rows(); ++r) ASSERT_TRUE(std::isnan(t.columns[c][r])) << name << " row " << r;
   }
+  // The flag is for a run without a visualizer only.
+  auto both = ct::start_bondsim(d, "both", {"run", kModel, "--without-contacts", "--with-visual", kScript, "--out",
+                                            d / "b.csv"});
+  EXPECT_NE(both->exit_code(), 0);
+  EXPECT_NE(both->err().find("--with-visual excludes --without-contacts"), std::string::npos) << both->err();
 }
 
 TEST(CosimContacts, ASceneWithoutThePairRefusesTheRunByName) {
