@@ -23,14 +23,17 @@ std::string seconds(double t) {
 
 using Clock = std::chrono::steady_clock;
 
-// Signal k of contact_signals.h from a pair's points (the client checked there is at least one).
+// Signal k of contact_signals.h from a pair's points (the client checked there is at
+// least one); NaN for a point beyond those the pair has.
 double contact_signal_value(const ipc::PairContacts& pair, int k) {
   if (static_cast<std::size_t>(k) == dae::kContactPointCountSignal) return static_cast<double>(pair.size());
-  const ipc::ContactPoint& c = pair.front();
+  const dae::ContactField f = dae::contact_field(static_cast<std::size_t>(k));
+  if (f.point >= pair.size()) return kNaN;
+  const ipc::ContactPoint& c = pair[f.point];
   const ipc::Point3* points[] = {&c.on_a, &c.on_b, &c.normal};
-  if (k == 0) return c.distance;
-  const ipc::Point3& p = *points[(k - 1) / 3];
-  const int axis = (k - 1) % 3;
+  if (f.field == 0) return c.distance;
+  const ipc::Point3& p = *points[(f.field - 1) / 3];
+  const std::size_t axis = (f.field - 1) % 3;
   return axis == 0 ? p.x : (axis == 1 ? p.y : p.z);
 }
 
@@ -130,8 +133,10 @@ bool IpcExchange::apply_newest(std::span<double> inputs) {
     bool changed = false;
     for (std::size_t i = 0; i < layout_.receives.size(); ++i) {
       double& in = inputs[layout_.receives[i].input];
-      if (in != it->values[i]) changed = true;
-      in = it->values[i];
+      // NaN (a contact point the pair does not have) stays NaN: no change.
+      const double v = it->values[i];
+      if (in != v && !(std::isnan(in) && std::isnan(v))) changed = true;
+      in = v;
     }
     return changed && restart_on_change_;
   }

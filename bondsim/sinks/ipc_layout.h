@@ -4,8 +4,9 @@
 //   send NAME_UNIT = expr;      a joint value; the unit is the suffix after the last '_'
 //                               (q1_rad -> "rad"), checked by the visualizer's handshake
 //   receive PROBE_x_mm;         coordinate x (y, z) of probe PROBE, in mm
-//   receive contact PAIR;       the first point of contact pair PAIR and the point count,
-//                               as the signals PAIR_d_mm ... PAIR_points (contact_signals.h)
+//   receive contact PAIR;       the first four points of contact pair PAIR and the point
+//                               count, as the signals PAIR_d_mm ... PAIR_points,
+//                               PAIR_2_d_mm ... PAIR_4_nz (contact_signals.h)
 // So `receive Point1_x_mm` asks for probe Point1 and becomes the result column of the
 // same name.  A name that does not follow these forms is a located model error.
 
@@ -23,7 +24,7 @@ struct IpcLayout {
   struct Receive {
     std::uint32_t input = 0;  // index into the model's inputs
     std::size_t probe = 0;    // index into `probes`, or into `contacts` when contact
-    int axis = 0;             // probe: 0 x, 1 y, 2 z; contact: the signal, 0 to 10 (contact_signals.h)
+    int axis = 0;             // probe: 0 x, 1 y, 2 z; contact: the signal, an index into kContactSignalSuffixes
     bool contact = false;
   };
   std::vector<ipc::Signal> signals;  // in the model's send order

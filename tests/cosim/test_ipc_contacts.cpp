@@ -1,5 +1,5 @@
 // `receive contact NAME;` in the dynamics: the layout asks for the pairs in HELLO, and
-// every exchange writes the first point of each pair and the point count into the
+// every exchange writes the first four points of each pair and the point count into the
 // pair's received signals, against an in-process server playing the visualizer over
 // TCP (values dyadic, so compared exactly).
 #include <gtest/gtest.h>
@@ -34,12 +34,19 @@ ipc::PairContacts fake_pair(double x, std::size_t index) {
   return pair;
 }
 
+// Signal k of the pair: point 1's ten fields, the count, then points 2 to 4 (NaN beyond
+// the pair's points), written out here as the list of contact_signals.h reads.
 double field(const ipc::PairContacts& pair, std::size_t k) {
-  const ipc::ContactPoint& c = pair.front();
-  const double v[] = {c.distance, c.on_a.x,   c.on_a.y,   c.on_a.z,   c.on_b.x, c.on_b.y,
-                      c.on_b.z,   c.normal.x, c.normal.y, c.normal.z, static_cast<double>(pair.size())};
-  return v[k];
+  if (k == 10) return static_cast<double>(pair.size());
+  const std::size_t point = k < 10 ? 0 : 1 + (k - 11) / 10, f = k < 10 ? k : (k - 11) % 10;
+  if (point >= pair.size()) return std::nan("");
+  const ipc::ContactPoint& c = pair[point];
+  const double v[] = {c.distance, c.on_a.x, c.on_a.y,   c.on_a.z,   c.on_b.x,
+                      c.on_b.y,   c.on_b.z, c.normal.x, c.normal.y, c.normal.z};
+  return v[f];
 }
+
+bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
 
 std::unique_ptr<ipc::Server> fake_visualizer(std::vector<std::string> contacts) {
   ipc::ServerOptions o;
@@ -72,7 +79,8 @@ TEST(CosimIpcContacts, LayoutAsksForThePairsAndMapsTheirSignals) {
   EXPECT_FALSE(l.receives[0].contact);
   EXPECT_EQ(model.inputs[l.receives[0].input].name, "Tip_x_mm");
   for (std::size_t i = 1; i < l.receives.size(); ++i) {
-    const std::size_t pair = (i - 1) / 11, k = (i - 1) % 11;
+    constexpr std::size_t n = bondsim::dae::kContactSignalSuffixes.size();
+    const std::size_t pair = (i - 1) / n, k = (i - 1) % n;
     EXPECT_TRUE(l.receives[i].contact);
     EXPECT_EQ(l.receives[i].probe, pair);
     EXPECT_EQ(l.receives[i].axis, static_cast<int>(k));
@@ -98,13 +106,18 @@ TEST(CosimIpcContacts, EveryExchangeWritesTheFirstPointAndTheCount) {
     for (std::size_t i = 1; i < l.receives.size(); ++i) {
       const std::size_t scene_pair = l.receives[i].probe == 0 ? 2 : 0;  // Wall, Tip
       const double expected = field(fake_pair(x, scene_pair), static_cast<std::size_t>(l.receives[i].axis));
-      EXPECT_EQ(v[i], expected) << model.inputs[l.receives[i].input].name << " at step " << step;
-      EXPECT_EQ(inputs[l.receives[i].input], expected) << "the model's input holds the received value";
+      EXPECT_TRUE(same(v[i], expected)) << model.inputs[l.receives[i].input].name << " at step " << step;
+      EXPECT_TRUE(same(inputs[l.receives[i].input], expected)) << "the model's input holds the received value";
     }
   }
-  // Wall has a manifold of 3 points, Tip the nearest point only.
-  EXPECT_EQ(ex.values_of(ex.last_seq())[11], 3.0);
-  EXPECT_EQ(ex.values_of(ex.last_seq())[22], 1.0);
+  // Wall has a manifold of 3 points, Tip the nearest point only: Wall's third point is
+  // its signals 31 to 40, its fourth NaN; Tip's second NaN.
+  const double* last = ex.values_of(ex.last_seq());
+  EXPECT_EQ(last[1 + 10], 3.0);
+  EXPECT_EQ(last[1 + 21], 100.0 - 8.25 * 5 + 2.0) << "Wall_3_d_mm";
+  EXPECT_TRUE(std::isnan(last[1 + 31])) << "Wall_4_d_mm";
+  EXPECT_EQ(last[1 + 41 + 10], 1.0);
+  EXPECT_TRUE(std::isnan(last[1 + 41 + 11])) << "Tip_2_d_mm";
   ex.finish();
   EXPECT_FALSE(ex.lost()) << ex.loss_message();
   const auto end = server->wait_for(std::chrono::seconds(10));
