@@ -419,6 +419,18 @@ struct Simulator::Impl {
     return exempt;
   }
 
+  // The unknowns' start values and the modes they give, then the initial equations
+  // (or the steady start) where the model has them: shared by run() and start().
+  void set_start_values(double t0) {
+    for (std::size_t i = 0; i < model.size(); ++i) y()[i] = model.dae().unknowns[i].start;
+    modes = truth(t0);
+    if (initial_conditions.active()) {
+      const std::string failed = initial_conditions.solve(t0, y(), yp(), inputs.data(), modes.data());
+      if (!failed.empty()) throw RunFailure{failed};
+      modes = truth(t0);
+    }
+  }
+
   RunOutcome run() {
     const auto wall0 = std::chrono::steady_clock::now();
     RunOutcome out;
@@ -435,13 +447,7 @@ struct Simulator::Impl {
     try {
       if (!(dt > 0.0) || !(opt.t_end >= t0))
         throw RunFailure{"bad time grid: need output interval > 0 and t_end >= t_start"};
-      for (std::size_t i = 0; i < model.size(); ++i) y()[i] = model.dae().unknowns[i].start;
-      modes = truth(t0);
-      if (initial_conditions.active()) {
-        const std::string failed = initial_conditions.solve(t0, y(), yp(), inputs.data(), modes.data());
-        if (!failed.empty()) throw RunFailure{failed};
-        modes = truth(t0);
-      }
+      set_start_values(t0);
       const double tout1 = t0 + std::min(dt, std::max(opt.t_end - t0, dt));
       restart(t0, tout1, true, {});
       if (exchange ? do_exchange(t0, y(), yp()) : take_holds(t0, y(), yp())) restart(t0, tout1, false, {});
@@ -571,8 +577,7 @@ void Simulator::start() {
   const double t0 = m.opt.t_start;
   try {
     if (!(m.opt.output_interval > 0.0)) throw RunFailure{"bad time grid: need output interval > 0"};
-    for (std::size_t i = 0; i < m.model.size(); ++i) m.y()[i] = m.model.dae().unknowns[i].start;
-    m.modes = m.truth(t0);
+    m.set_start_values(t0);
     const double tout1 = t0 + m.opt.output_interval;
     m.restart(t0, tout1, true, {});
     if (m.take_holds(t0, m.y(), m.yp())) m.restart(t0, tout1, false, {});

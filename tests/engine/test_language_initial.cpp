@@ -32,6 +32,33 @@ TEST(InitialConditions, InitialEquationReplacesAStartValue) {
   EXPECT_LT(max_error(r.rec, "x_m", [&](double t) { return x0 * std::cos(w * t) + v0 / w * std::sin(w * t); }), 5e-9);
 }
 
+// A stepwise run (Simulator::start / advance_to, what an FMU's fmi2DoStep drives) solves
+// the same initial equations: its rows are the whole run's, bit for bit.
+TEST(InitialConditions, SteppedRunStartsFromTheInitialEquations) {
+  const graph::LoadedModel lm = graph::load_model(model_path("msd_initial.bgm"), {});
+  const dae::CompiledDae model(dae::analyse(lm.system));
+  solve::SolverOptions opt;
+  opt.t_end = 1.0;
+  opt.output_interval = 0.01;
+  opt.rtol = 1e-10;
+  opt.atol = 1e-12;
+  solve::Simulator whole(model, opt);
+  Recorder rec;
+  whole.add_observer(rec);
+  ASSERT_EQ(whole.run().end, solve::RunEnd::Completed);
+  const std::size_t x = rec.column("x_m");
+  ASSERT_LT(x, rec.columns.size());
+  EXPECT_NEAR(rec.rows[0][x], 5.0 / 50.0, 1e-15);  // x0 from the initial equation, not the start value
+
+  solve::Simulator stepped(model, opt);
+  stepped.start();
+  ASSERT_EQ(stepped.outputs()[x], rec.rows[0][x]);
+  for (std::size_t k = 1; k < rec.t.size(); ++k) {
+    stepped.advance_to(rec.t[k]);
+    ASSERT_EQ(stepped.outputs()[x], rec.rows[k][x]) << "t=" << rec.t[k];
+  }
+}
+
 std::string run_error(const std::string& text) {
   const graph::LoadedModel lm = graph::load_model_text(text, "i.bgm", {});
   const dae::CompiledDae model(dae::analyse(lm.system));
