@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <stdexcept>
 
 #include "bondsim/importers/urdf/names.h"
 
@@ -51,7 +52,7 @@ ModelNames model_names(const Tree& tree, const std::string& model_name) {
   ModelNames names;
   names.model = identifier(model_name);
   // The generated parameters, outputs and helpers first, so that links cannot take them.
-  for (const char* word : {"gravity", "g", "friction_speed", "ring", "BodyPointOffset", "floating_R", "floating_p"}) {
+  for (const char* word : {"gravity", "g", "friction_speed", "ring", "floating_R", "floating_p"}) {
     namer.reserve(word);
   }
   for (std::size_t i = 1; i <= tree.joints.size(); ++i) {
@@ -132,21 +133,10 @@ std::string model_text(const Tree& tree, const ModelNames& names, const std::vec
   }
   out << "import multibody;\n\n";
 
-  bool branches = false;
-  for (std::size_t b = 1; b < tree.bodies.size(); ++b) branches = branches || tree.bodies[b].child_joints.size() > 1;
-  if (branches) {
-    out << "// A rigid, massless lever from a body point (a) to another point of the same body (b),\n"
-           "// d from a to b in the body frame: the velocity at b is v_a + w x (R d), and the moment\n"
-           "// at a is the one at b plus (R d) x the force (power passes unchanged).\n"
-           "component BodyPointOffset {\n"
-           "  parameter d = [0; 0; 0];\n"
-           "  input R[3, 3] = eye(3);\n"
-           "  port a_t[3] in;\n  port a_r[3] in;\n  port b_t[3] out;\n  port b_r[3] out;\n"
-           "  equation b_r.f = a_r.f;\n"
-           "  equation b_t.f = a_t.f + cross(a_r.f, R * d);\n"
-           "  equation a_t.e = b_t.e;\n"
-           "  equation a_r.e = b_r.e + cross(R * d, b_t.e);\n"
-           "}\n\n";
+  // The scene language has one chain, so a branch at movable joints is refused before
+  // (scene_text.h); every body carries at most one joint at its point b.
+  for (const Body& body : tree.bodies) {
+    if (body.child_joints.size() > 1) throw std::logic_error("model_text: body '" + body.name + "' branches");
   }
 
   out << "model " << names.model << " {\n";
@@ -300,7 +290,6 @@ std::string model_text(const Tree& tree, const ModelNames& names, const std::vec
 
   // Bonds of the tree.
   out << "\n  // The tree: parent point -> joint -> child.\n";
-  int anchors = 0;
   for (std::size_t b = 0; b < tree.bodies.size(); ++b) {
     const Body& body = tree.bodies[b];
     const std::string& P = B[b];
@@ -316,13 +305,7 @@ std::string model_text(const Tree& tree, const ModelNames& names, const std::vec
           out << "  bond " << C << "_no_force -> " << C << ".a_t;\n  bond " << C << "_no_moment -> " << C << ".a_r;\n";
           continue;
         }
-        std::string base = P;
-        if (c > 0) {
-          // Every point of the fixed base is still: a further joint on it gets its own anchor.
-          base = P + "_anchor" + std::to_string(++anchors);
-          out << "  Base " << base << ";\n";
-        }
-        out << "  bond " << base << ".pt -> " << jn << ".a_t;\n  bond " << base << ".pr -> " << jn << ".a_r;\n";
+        out << "  bond " << P << ".pt -> " << jn << ".a_t;\n  bond " << P << ".pr -> " << jn << ".a_r;\n";
       }
       continue;
     }
@@ -332,19 +315,6 @@ std::string model_text(const Tree& tree, const ModelNames& names, const std::vec
     } else if (body.child_joints.size() == 1) {
       const std::string& jn = J[body.child_joints[0]];
       out << "  bond " << P << ".b_t -> " << jn << ".a_t;\n  bond " << P << ".b_r -> " << jn << ".a_r;\n";
-    } else {
-      // Branches: the body's point b is its centre of mass; a lever to each joint point.
-      out << "  1 " << P << "_point_t[3];\n  1 " << P << "_point_r[3];\n";
-      out << "  bond " << P << ".b_t -> " << P << "_point_t;\n  bond " << P << ".b_r -> " << P << "_point_r;\n";
-      for (std::size_t c : body.child_joints) {
-        const std::string& jn = J[c];
-        const std::string lever = P + "_to_" + jn;
-        out << "  BodyPointOffset " << lever << "(d = " << vec(tree.joints[c].origin.translation() - body.com)
-            << ", R = " << P << ".R);\n";
-        out << "  bond " << P << "_point_t -> " << lever << ".a_t;\n  bond " << P << "_point_r -> " << lever
-            << ".a_r;\n";
-        out << "  bond " << lever << ".b_t -> " << jn << ".a_t;\n  bond " << lever << ".b_r -> " << jn << ".a_r;\n";
-      }
     }
   }
   for (std::size_t k = 0; k < tree.joints.size(); ++k) {
