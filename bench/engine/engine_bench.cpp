@@ -22,6 +22,7 @@
 #include "bondsim/graph/load_model.h"
 #include "bondsim/multibody/builtins.h"
 #include "bondsim/solve/simulator.h"
+#include "tests/engine/ladder_models.h"
 
 namespace {
 
@@ -183,6 +184,24 @@ int main(int argc, char** argv) {
       std::printf("|   relay_heater: %ld events (%ld when actions) in %.3f ms: %.0f events/s (median) |\n",
                   m.stats.events, m.stats.when_fired, 1e3 * m.median_s,
                   static_cast<double>(m.stats.events) / m.median_s);
+    std::fflush(stdout);
+  }
+
+  // Arrays of components: the 50-section RC ladder built with `Section s[N]` and `for`
+  // against the same ladder written section by section (the same equations: the same
+  // speed expected).
+  if (!skip_models) {
+    bondsim::solve::SolverOptions opt;
+    opt.t_end = 0.5;
+    opt.output_interval = 0.001;
+    opt.rtol = 1e-8;
+    opt.atol = 1e-10;
+    const auto arrays = bondsim::graph::load_model_text(bondsim::test::ladder_with_arrays(50), "ladder.bgm", {});
+    const auto hand = bondsim::graph::load_model_text(bondsim::test::ladder_by_hand(50), "ladder.bgm", {});
+    const Measure ma = measure(arrays.system, opt, reps), mh = measure(hand.system, opt, reps);
+    row("ladder 50 arrays", ma, ma.stats.linear_solver.c_str());
+    row("ladder 50 by hand", mh, mh.stats.linear_solver.c_str());
+    if (ma.ok && mh.ok) std::printf("|   arrays / by hand time = %.2f |\n", ma.median_s / mh.median_s);
     std::fflush(stdout);
   }
 

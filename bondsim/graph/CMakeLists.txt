@@ -1,5 +1,6 @@
 # graph/: elaboration of a parsed model into its bond graph and dae::System.
 add_library(bondsim_graph
+  arrays.cpp
   builtins.cpp
   connect.cpp
   csv_data.cpp

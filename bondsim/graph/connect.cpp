@@ -107,8 +107,11 @@ void Elaborator::default_dims() {
 }
 
 void Elaborator::connect_all(Instance& inst) {
-  for (const Stmt& s : inst.def->body)
+  std::function<void(const Stmt&)> one = [&](const Stmt& s) {
     if (s.kind == StmtKind::Bond) connect(inst, s);
+    if (s.kind == StmtKind::For) for_each_index(inst, s, one);
+  };
+  for (const Stmt& s : inst.def->body) one(s);
   for (auto& c : inst.children) connect_all(*c);
 }
 
@@ -117,9 +120,10 @@ Attach Elaborator::resolve_end(Instance& inst, const lang::BondEnd& end, bool is
   a.loc = end.loc;
   a.text = end.text();
   const std::string scope = inst.path.empty() ? "model " + inst.type : inst.path;
-  auto it = inst.symbols.find(end.path[0]);
+  const std::string first = end.index ? array_element(inst, end.path[0], *end.index) : end.path[0];
+  auto it = inst.symbols.find(first);
   if (it == inst.symbols.end())
-    throw SourceError(end.loc, "found unknown name '" + end.path[0] + "' in a bond, expected an element, "
+    throw SourceError(end.loc, "found unknown name '" + first + "' in a bond, expected an element, "
                               "junction or port of " + scope);
   const Symbol& sym = it->second;
   auto too_long = [&](std::size_t allowed) {

@@ -11,6 +11,7 @@
 //      equations, outputs, annotations, ipc, run defaults.
 // Expressions are evaluated by evaluate.cpp against an instance's scope.
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -216,6 +217,10 @@ class Elaborator {
   // named_bonds.cpp
   void declare_named_bond(Instance& inst, const Stmt& s);
   Value named_bond_value(int edge, const std::string& field, const std::string& text, const SourceLoc& loc);
+  // arrays.cpp
+  // Runs `body` once per value of the loop variable of `for` statement s, bound in inst.
+  void for_each_index(Instance& inst, const Stmt& s, const std::function<void(const Stmt&)>& body);
+  std::string array_element(Instance& inst, const std::string& name, const Expr& index);
   // when.cpp
   void declare_discrete(Instance& inst, const Stmt& s);
   void when_block(Instance& inst, const Stmt& s);
@@ -283,6 +288,7 @@ class Elaborator {
   std::optional<SourceLoc> run_at_;
   std::map<std::string, std::shared_ptr<const CsvData>> csv_files_;  // by resolved path
   std::map<std::string, std::uint32_t> tables_;  // file, columns, method -> pool table
+  int array_element_ = 0, array_size_ = 0;       // the instance bind_arguments is binding
 };
 
 // Sets constant mode for its lifetime.

@@ -189,8 +189,15 @@ void Elaborator::junction_equations(RawNode& n) {
 }
 
 void Elaborator::statement_equations(Instance& inst) {
+  std::function<void(const Stmt&)> loop_body = [&](const Stmt& s) {
+    if (s.kind == StmtKind::For) for_each_index(inst, s, loop_body);
+    if (s.kind != StmtKind::Equation) return;
+    add_equation(eval(*s.lhs, inst), eval(*s.value, inst), (inst.path.empty() ? inst.type : inst.path) + ": equation",
+                 s.loc);
+  };
   for (const Stmt& s : inst.def->body) {
     switch (s.kind) {
+      case StmtKind::For: loop_body(s); break;
       case StmtKind::Equation: {
         const Value lhs = eval(*s.lhs, inst);
         const Value rhs = eval(*s.value, inst);

@@ -161,6 +161,13 @@ Ref Elaborator::lookup(Instance& scope, const std::string& name, const SourceLoc
 
 Ref Elaborator::resolve(const Expr& e, Instance& scope) {
   if (e.kind == ExprKind::Name) return lookup(scope, e.text, e.loc);
+  // s[k] of an array of components s (its elements are named s[1], s[2], ...).
+  if (e.kind == ExprKind::Index && e.args.size() == 2 && e.args[0]->kind == ExprKind::Name &&
+      !scope.symbols.count(e.args[0]->text) && scope.symbols.count(e.args[0]->text + "[1]")) {
+    Ref r = lookup(scope, array_element(scope, e.args[0]->text, *e.args[1]), e.loc);
+    r.text = e.args[0]->text + "[...]";
+    return r;
+  }
   if (e.kind == ExprKind::Member) {
     Ref base = resolve(*e.args[0], scope);
     Ref r = member(base, e.text, e.loc);

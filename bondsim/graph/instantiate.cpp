@@ -169,15 +169,19 @@ Instance* Elaborator::instantiate(const lang::ComponentDef& def, Instance* paren
     if (s.kind != StmtKind::Instance) continue;
     auto it = prog_.components.find(s.type);
     if (it == prog_.components.end()) continue;
-    if (!s.shape.empty())
-      throw SourceError(s.shape[0]->loc, "found a dimension for instance " + inst.sub(s.name) + " of component " +
-                                            s.type + ", expected none (its ports declare their dimensions)");
-    Instance* child = instantiate(*it->second, &inst, &s, inst.sub(s.name));
-    Symbol sym;
-    sym.kind = Symbol::Kind::Child;
-    sym.loc = s.name_loc;
-    sym.child = child;
-    declare_symbol(inst, s.name, std::move(sym));
+    // `Section s[N] (...)`: an array of N instances s[1] ... s[N].
+    const int count = s.shape.empty() ? 0 : eval_int(*s.shape[0], inst, "the size of array " + inst.sub(s.name), 1);
+    for (int k = s.shape.empty() ? 0 : 1; k <= count; ++k) {
+      const std::string name = s.shape.empty() ? s.name : s.name + "[" + std::to_string(k) + "]";
+      array_element_ = k;
+      array_size_ = count;
+      Instance* child = instantiate(*it->second, &inst, &s, inst.sub(name));
+      Symbol sym;
+      sym.kind = Symbol::Kind::Child;
+      sym.loc = s.name_loc;
+      sym.child = child;
+      declare_symbol(inst, name, std::move(sym));
+    }
   }
   def_stack_.pop_back();
   return &inst;
@@ -185,6 +189,8 @@ Instance* Elaborator::instantiate(const lang::ComponentDef& def, Instance* paren
 
 void Elaborator::bind_arguments(Instance& inst, const Stmt* decl) {
   const lang::ComponentDef& def = *inst.def;
+  const int element = array_element_, elements = array_size_;  // of an array instance
+  array_element_ = array_size_ = 0;
   std::map<std::string, const lang::Arg*> given;
   if (decl) {
     std::vector<std::string> accepted;
@@ -209,9 +215,12 @@ void Elaborator::bind_arguments(Instance& inst, const Stmt* decl) {
     if (s.kind != StmtKind::Parameter) continue;
     const std::string key = inst.sub(s.name);
     Value v;
-    if (auto it = given.find(s.name); it != given.end())
+    if (auto it = given.find(s.name); it != given.end()) {
       v = eval_const(*it->second->value, *inst.parent, "parameter " + key);
-    else
+      // An array's argument with one row per element is distributed: s[k] gets row k.
+      if (elements > 0 && !v.is_string && v.cols == 1 && v.rows == elements && elements > 1)
+        v = Value::scalar(v.e[static_cast<std::size_t>(element - 1)]);
+    } else
       v = eval_const(*s.value, inst, "parameter " + key);
     if (auto o = opts_.parameter_overrides.find(key); o != opts_.parameter_overrides.end()) {
       if (!v.is_scalar())

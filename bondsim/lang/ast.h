@@ -64,6 +64,7 @@ struct Arg {
 // One end of a bond: `j`, `tf.p2`, `link2.w`, a component's own port `p`.
 struct BondEnd {
   std::vector<std::string> path;
+  std::shared_ptr<Expr> index;  // `s[i].b`: the index of the array element path[0]
   SourceLoc loc;
   std::string text() const;
 };
@@ -89,6 +90,7 @@ enum class StmtKind {
   Assign,     // name = value;                    (in a when) a discrete variable set
   InitialEquation,  // initial equation lhs = value;  holds at the start only
   Steady,           // initial steady;                every state's derivative 0 at the start
+  For,              // for name in lhs:value { body }  bonds and equations, once per value
 };
 
 struct Stmt {

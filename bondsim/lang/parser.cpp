@@ -37,9 +37,9 @@ std::string BondEnd::text() const {
 
 namespace {
 
-constexpr std::array<std::string_view, 19> kStatementWords = {
+constexpr std::array<std::string_view, 20> kStatementWords = {
     "parameter", "port", "input", "signal", "hold", "variable", "state", "equation", "output",
-    "bond", "annotate", "ipc", "run", "import", "component", "model", "discrete", "when", "initial"};
+    "bond", "annotate", "ipc", "run", "import", "component", "model", "discrete", "when", "initial", "for"};
 
 class Parser {
  public:
@@ -154,6 +154,7 @@ class Parser {
     if (w == "discrete") return discrete();
     if (w == "when") return when();
     if (w == "initial") return initial();
+    if (w == "for") return for_loop();
     if (w == "import" || w == "component" || w == "model")
       fail(t, "a statement; '" + w + "' is only allowed at the top level of a file");
     return instance();
@@ -222,6 +223,26 @@ class Parser {
     expect(Tok::Assign, "'=' and the expression to hold");
     s.value = expr();
     semicolon();
+    return s;
+  }
+
+  // for NAME in LO:HI { bonds and equations }
+  Stmt for_loop() {
+    Stmt s = begin(StmtKind::For);
+    declared_name(s, "a loop variable after 'for'");
+    if (!is_word("in")) fail(peek(), "'in' and a range LO:HI");
+    next();
+    s.lhs = expr();
+    expect(Tok::Colon, "':' in the range LO:HI");
+    s.value = expr();
+    expect(Tok::LBrace, "'{' to open the body of 'for'");
+    while (!accept(Tok::RBrace)) {
+      if (at(Tok::End)) fail(peek(), "'}' to close 'for'");
+      if (!is_word("bond") && !is_word("equation") && !is_word("for"))
+        fail(peek(), "'bond', 'equation' or 'for' in the body of 'for'");
+      s.body.push_back(statement());
+    }
+    accept(Tok::Semicolon);
     return s;
   }
 
@@ -325,6 +346,10 @@ class Parser {
     const Token& first = ident("a bond end (an element, junction or port name)");
     e.loc = first.loc;
     e.path.push_back(first.text);
+    if (accept(Tok::LBracket)) {  // an element of an array of components
+      e.index = expr();
+      expect(Tok::RBracket, "']' to close the array index");
+    }
     while (accept(Tok::Dot)) e.path.push_back(ident("a port name after '.'").text);
     return e;
   }
