@@ -122,6 +122,9 @@ Attach Elaborator::resolve_end(Instance& inst, const lang::BondEnd& end, bool is
   const std::string scope = inst.path.empty() ? "model " + inst.type : inst.path;
   const std::string first = end.index ? array_element(inst, end.path[0], *end.index) : end.path[0];
   auto it = inst.symbols.find(first);
+  if (it == inst.symbols.end() && !end.index && inst.symbols.count(first + "[1]"))
+    throw SourceError(end.loc, "found array '" + first + "' in a bond, expected one of its elements, " + first +
+                                   "[k]");
   if (it == inst.symbols.end())
     throw SourceError(end.loc, "found unknown name '" + first + "' in a bond, expected an element, "
                               "junction or port of " + scope);

@@ -255,8 +255,8 @@ model m { Se s (e = 1); C1 c; bond s -> c; })", 1, 46, "found run settings in co
 })", 3, 22, "found f0 for mass, whose inertia is not constant, expected p0"},
     {"PositionalComponentArgument", R"(component Load { parameter r = 1; port p; R x (r); bond p -> x; }
 model m { Se s (e = 1); Load l (2); bond s -> l; })", 2, 33, "found a positional argument for component Load, expected 'name = value'"},
-    {"DimensionOnComponentInstance", R"(component Load { port p; R r (1); bond p -> r; }
-model m { Se s (e = 1); Load l [3]; bond s -> l; })", 2, 33, "found a dimension for instance l of component Load, expected none"},
+    {"WholeArrayInABond", R"(component Load { port p; R r (1); bond p -> r; }
+model m { Se s (e = 1); Load l [3]; bond s -> l; })", 2, 47, "found array 'l' in a bond, expected one of its elements, l[k]"},
     {"StringInArithmetic", R"(model m {
   parameter p = "Body0";
   output y = p * t;
