@@ -241,6 +241,9 @@ class Parser {
       if (!is_word("bond") && !is_word("equation") && !is_word("for"))
         fail(peek(), "'bond', 'equation' or 'for' in the body of 'for'");
       s.body.push_back(statement());
+      if (s.body.back().kind == StmtKind::Bond && !s.body.back().name.empty())
+        throw SourceError(s.body.back().name_loc, "found named bond " + s.body.back().name +
+                                                      " in a loop, expected names only outside 'for' (one name, one bond)");
     }
     accept(Tok::Semicolon);
     return s;

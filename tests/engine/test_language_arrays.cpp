@@ -78,6 +78,10 @@ TEST(Arrays, Errors) {
   };
   EXPECT_EQ(error("  Section s[3];\n  Se g (e = 0);\n  bond g -> s[4].a;\n").substr(0, 70),
             "a.bgm:20:15: error: found index 4 into array s, expected 1 to 3");
+  EXPECT_EQ(error("  Section s[3];\n  for i in 1:2 { bond x: s[i].b -> s[i+1].a; }\n").substr(0, 56),
+            "a.bgm:19:23: error: found named bond x in a loop, expect");
+  EXPECT_EQ(error("  parameter i = 1;\n  Section s[3];\n  for i in 1:2 { bond s[i].b -> s[i+1].a; }\n").substr(0, 62),
+            "a.bgm:20:7: error: found loop variable 'i', which is already a");
 }
 
 }  // namespace
