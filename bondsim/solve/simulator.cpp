@@ -399,11 +399,14 @@ struct Simulator::Impl {
       modes[k] = found[k] > 0 ? 1.0 : 0.0;
       exempt[k] = true;
     }
-    stats.when_fired += static_cast<long>(actions.fire(conditions_before, at(t), y(), inputs.data()));
+    const std::size_t fired = actions.fire(conditions_before, at(t), y(), inputs.data());
+    stats.when_fired += static_cast<long>(fired);
     ida->add_counters(stats);
     restart(t, tout1, false, exempt);
+    // A crossing is an event when its mode stays switched, or when a `when` fired at it:
+    // a reinit may send the motion back (a bounce), which turns the mode back at restart.
     for (std::size_t k = 0; k < found.size(); ++k) {
-      if (found[k] == 0 || modes[k] == before[k]) {
+      if (found[k] == 0 || (modes[k] == before[k] && fired == 0)) {
         exempt[k] = false;
         continue;
       }
@@ -413,7 +416,7 @@ struct Simulator::Impl {
       const auto& r = model.relations()[k];
       if (!r.where.file.empty()) e.where = format_location(r.where);
       e.relation = model.dae().text(r.node);
-      e.became_true = modes[k] != 0.0;
+      e.became_true = found[k] > 0;
       for (Observer* o : observers) o->relation_event(e);
     }
     return exempt;

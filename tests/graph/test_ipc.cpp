@@ -115,8 +115,13 @@ model m {
   const auto& s = lm.system;
   ASSERT_TRUE(s.ipc.has_value());
   EXPECT_EQ(s.ipc->contacts, std::vector<std::string>{"Tip"});
-  const std::vector<std::string> names{"Point1_x_mm", "Tip_d_mm", "Tip_ax_mm", "Tip_ay_mm", "Tip_az_mm", "Tip_bx_mm",
-                                       "Tip_by_mm", "Tip_bz_mm", "Tip_nx", "Tip_ny", "Tip_nz", "Tip_points"};
+  // Point 1's ten fields and the point count, then points 2, 3 and 4 (a manifold's most).
+  std::vector<std::string> names{"Point1_x_mm", "Tip_d_mm", "Tip_ax_mm", "Tip_ay_mm", "Tip_az_mm", "Tip_bx_mm",
+                                 "Tip_by_mm", "Tip_bz_mm", "Tip_nx", "Tip_ny", "Tip_nz", "Tip_points"};
+  for (const char* k : {"2", "3", "4"})
+    for (const char* f : {"d_mm", "ax_mm", "ay_mm", "az_mm", "bx_mm", "by_mm", "bz_mm", "nx", "ny", "nz"})
+      names.push_back(std::string("Tip_") + k + "_" + f);
+  ASSERT_EQ(names.size(), 42u);
   ASSERT_EQ(s.inputs.size(), names.size());
   ASSERT_EQ(s.ipc->receives.size(), names.size());
   for (std::size_t i = 0; i < names.size(); ++i) {
