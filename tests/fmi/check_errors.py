@@ -67,7 +67,8 @@ def expect_error(what, call, pattern):
 
 # The message `bondsim run --set` gives for the same value: a model error's FILE:LINE:COL
 # (with the FMU's copy of the model file in place of the original), else the engine's
-# text (an initialisation failure), without the CLI's row count.
+# text (an initialisation failure, naming equations of that copy), without the CLI's row
+# count.
 cli = subprocess.run([bondsim, "run", model, "--out", os.path.join(work, "bad.csv"), "--set", f"{parameter}={value}"],
                      capture_output=True, text=True)
 if cli.returncode == 0:
@@ -80,7 +81,15 @@ if located:
                ": error: " + re.escape(located.group(4)))
 else:
     text = re.sub(r"^bondsim: error: ", "", first)
-    pattern = re.escape(re.sub(r"; \d+ rows written to .*$", "", text))
+    text = re.sub(r"; \d+ rows written to .*$", "", text)
+    # The equations it names are located in the FMU's copy of the model file.
+    pieces, at = [], 0
+    for m in re.finditer(r"(\S*/)?([^/\s]+\.bgm):(\d+):(\d+)", text):
+        pieces.append(re.escape(text[at:m.start()]))
+        pieces.append(r"\S*/resources/model/" + re.escape(f"{m.group(2)}:{m.group(3)}:{m.group(4)}"))
+        at = m.end()
+    pieces.append(re.escape(text[at:]))
+    pattern = "".join(pieces)
 print(f"bondsim run --set {parameter}={value}: {first}")
 
 f = instance("bad_parameter")
