@@ -12,21 +12,12 @@
 #   falling box           bondsim run models/examples/falling_box --with-visual ...: the
 #                         manifold of up to four points, an exchange every 0.05 ms
 #   falling box, corners  tests/cosim/models/falling_box_corners.bgm alone (its baseline)
-# Target (issue 9): the contact pendulum's 1 s co-simulation <= 0.5 s wall.
+# Target (docs/contact.md): the contact pendulum's 1 s co-simulation <= 0.5 s wall.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-build=$root/build/release
-reps=5
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --reps) reps=$2; shift 2 ;;
-    *) build=$1; shift ;;
-  esac
-done
-if [ ! -f "$build/CMakeCache.txt" ]; then
-  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-fi
-cmake --build "$build" -j "${BONDSIM_JOBS:-2}" --target bondsim bondsim-visual >&2
+source "$root/bench/whole_commands.sh"
+bench_args "$@"
+bench_build bondsim bondsim-visual
 bondsim=$build/bondsim/cli/bondsim
 export BONDSIM_VISUAL=$build/visual/cli/bondsim-visual
 work=$(mktemp -d)

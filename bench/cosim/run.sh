@@ -14,18 +14,9 @@
 # Targets (README, "Benchmarks"): lock-step run <= 2 s, main job <= 15 s.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-build=$root/build/release
-reps=5
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --reps) reps=$2; shift 2 ;;
-    *) build=$1; shift ;;
-  esac
-done
-if [ ! -f "$build/CMakeCache.txt" ]; then
-  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-fi
-cmake --build "$build" -j "${BONDSIM_JOBS:-2}" --target bondsim bondsim-visual >&2
+source "$root/bench/whole_commands.sh"
+bench_args "$@"
+bench_build bondsim bondsim-visual
 bondsim=$build/bondsim/cli/bondsim
 visual=$build/visual/cli/bondsim-visual
 model=$root/models/abb_irb1600

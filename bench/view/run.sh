@@ -14,18 +14,9 @@
 #   bench/view/run.sh [BUILD_DIR] [--reps N]        (BUILD_DIR default build/release)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-build=$root/build/release
-reps=5
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --reps) reps=$2; shift 2 ;;
-    *) build=$1; shift ;;
-  esac
-done
-if [ ! -f "$build/CMakeCache.txt" ]; then
-  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-fi
-cmake --build "$build" -j "${BONDSIM_JOBS:-2}" --target bondsim bondsim-visual view_test_npm >&2
+source "$root/bench/whole_commands.sh"
+bench_args "$@"
+bench_build bondsim bondsim-visual view_test_npm
 BONDSIM_EXE=$build/bondsim/cli/bondsim \
 BONDSIM_VISUAL_EXE=$build/visual/cli/bondsim-visual \
 BONDSIM_SOURCE_DIR=$root \
