@@ -49,6 +49,25 @@ inline EngineRun run_model(const std::string& name, bool stop_at_outputs = false
   return r;
 }
 
+// A model given as text (named `file` in its messages), run from 0 to t_end with rows
+// every dt at rtol 1e-10, atol 1e-12; `stats`, if given, gets the run's counters.
+inline Recorder run_model_text(const std::string& text, const std::string& file, double t_end, double dt,
+                               solve::RunStats* stats = nullptr) {
+  const graph::LoadedModel lm = graph::load_model_text(text, file, {});
+  const dae::CompiledDae model(dae::analyse(lm.system));
+  solve::SolverOptions opt;
+  opt.t_end = t_end;
+  opt.output_interval = dt;
+  opt.rtol = 1e-10;
+  opt.atol = 1e-12;
+  solve::Simulator sim(model, opt);
+  Recorder rec;
+  sim.add_observer(rec);
+  sim.run();
+  if (stats) *stats = sim.stats();
+  return rec;
+}
+
 // Largest |recorded column - exact(t)| over the run.
 template <class F>
 double max_error(const Recorder& rec, const std::string& column, F exact) {

@@ -17,19 +17,7 @@ namespace {
 constexpr int kN = 50;
 
 Recorder run_text(const std::string& text, solve::RunStats* stats = nullptr) {
-  const graph::LoadedModel lm = graph::load_model_text(text, "ladder.bgm", {});
-  const dae::CompiledDae model(dae::analyse(lm.system));
-  solve::SolverOptions opt;
-  opt.t_end = 0.5;
-  opt.output_interval = 0.01;
-  opt.rtol = 1e-10;
-  opt.atol = 1e-12;
-  solve::Simulator sim(model, opt);
-  Recorder rec;
-  sim.add_observer(rec);
-  sim.run();
-  if (stats) *stats = sim.stats();
-  return rec;
+  return run_model_text(text, "ladder.bgm", 0.5, 0.01, stats);
 }
 
 TEST(Arrays, LadderEqualsTheHandWrittenOneAndTheMatrixExponential) {

@@ -11,20 +11,7 @@
 namespace bondsim::test {
 namespace {
 
-Recorder run_text(const std::string& text) {
-  const graph::LoadedModel lm = graph::load_model_text(text, "b.bgm", {});
-  const dae::CompiledDae model(dae::analyse(lm.system));
-  solve::SolverOptions opt;
-  opt.t_end = 1;
-  opt.output_interval = 0.5;
-  opt.rtol = 1e-10;
-  opt.atol = 1e-12;
-  solve::Simulator sim(model, opt);
-  Recorder rec;
-  sim.add_observer(rec);
-  sim.run();
-  return rec;
-}
+Recorder run_text(const std::string& text) { return run_model_text(text, "b.bgm", 1, 0.5); }
 
 TEST(NamedBonds, EffortAndFlowInTheArrowsDirection) {
   // 4 V drives 2 Ohm and 1 H in series: the common flow is f = 2 (1 - exp(-2 t)).  The
