@@ -122,13 +122,12 @@ struct Simulator::Impl {
     const double dt = 1e-6 * (span > 0.0 ? std::min(opt.output_interval, span) : opt.output_interval);
     for (std::size_t i = 0; i < model.size(); ++i) y_ahead[i] = y()[i] + dt * yp()[i];
     root_workspace.run({t + dt, y_ahead.data(), yp(), inputs.data(), modes.data()});
-    // Also on the boundary: a root function that the motion takes across 0 within a
-    // thousand rounding units of t (what root finding leaves of a root, whatever g's units).
-    const double t_round = 1e3 * std::numeric_limits<double>::epsilon() * std::max(std::fabs(t), opt.output_interval);
+    // Not on it: a relation merely about to cross (|g| / |g'| within rounding of t).
+    // Counting those too gave a falling box's corner the mode of a push while its push was
+    // -38 N (a pull) after an exchange; root finding takes a relation about to cross.
     for (std::size_t k = 0; k < now.size(); ++k) {
       const double dg = root_workspace.root(k) - g0[k];
-      const bool on_boundary = (!crossed.empty() && crossed[k]) || std::fabs(g0[k]) <= opt.atol ||
-                               std::fabs(g0[k]) * dt <= std::fabs(dg) * t_round;
+      const bool on_boundary = (!crossed.empty() && crossed[k]) || std::fabs(g0[k]) <= opt.atol;
       if (!on_boundary) continue;
       heading[k] = dg != 0.0;
       if (dg > 0.0) now[k] = 1.0;
@@ -228,8 +227,11 @@ struct Simulator::Impl {
   // direction of their crossing and are left alone (at their root they read either
   // way), unless the motion in the new mode heads straight back across the boundary: a
   // friction force that reverses the velocity it was opposing (sign(v) when v stops)
-  // would otherwise cross again at once, and again, at the same instant.
-  void restart(double t, double tout1, bool initial, std::vector<bool> exempt) {
+  // would otherwise cross again at once, and again, at the same instant.  With
+  // `may_turn_back` false they keep their modes whatever the motion: the restart after an
+  // exchange at the event, whose modes handle_roots has settled already (the exchange
+  // moves the held contact points, which says nothing about the crossing's direction).
+  void restart(double t, double tout1, bool initial, std::vector<bool> exempt, bool may_turn_back = true) {
     std::string flipping;  // the relations the last iteration switched
     const std::vector<bool> crossed = exempt;
     for (int iteration = 0;; ++iteration) {
@@ -257,7 +259,7 @@ struct Simulator::Impl {
       std::vector<bool> turned(modes.size(), false);
       bool turns_off = false;
       for (std::size_t k = 0; k < modes.size(); ++k) {
-        turned[k] = !exempt.empty() && exempt[k] && heading[k] && now[k] != modes[k];
+        turned[k] = may_turn_back && !exempt.empty() && exempt[k] && heading[k] && now[k] != modes[k];
         turns_off = turns_off || (turned[k] && now[k] == 0.0);
       }
       bool changed = false;
@@ -540,7 +542,7 @@ struct Simulator::Impl {
         // grid's exchanges follow as usual.
         if (exchange && exchange->exchange_at_events()) {
           ++stats.event_exchanges;
-          if (do_exchange(t, y(), yp())) restart(t, clock.next_output(), false, crossed);
+          if (do_exchange(t, y(), yp())) restart(t, clock.next_output(), false, crossed, false);
         }
       }
       if (interrupted) {
