@@ -69,10 +69,9 @@ TEST(CosimFallingBox, FollowsTheEightCornerModelOverTheSecond) {
     for (std::size_t i = 0; i < r.geometry.rows(); ++i)
       worst = std::max(worst, std::fabs(r.geometry.columns[g][i] - r.corners.columns[c][i]));
   }
-  // Measured 1.45e-5 m (at t = 0.318 s, while the box settles on its face) with the
-  // exchange every 0.05 ms: a corner that comes into contact between two exchanges
+  // Measured 2.4e-5 m (while the box settles on its face) with the exchange every 0.05 ms: a corner that comes into contact between two exchanges
   // carries no force until the next one (it is not in the manifold before it touches),
-  // at most one interval late.  The bound is 1e-4 m.
+  // at most one interval late.  The bound asked for is 1e-4 m.
   std::printf("falling box: max position difference over 1 s %.3e m\n", worst);
   EXPECT_LT(worst, 1e-4);
   // The whole manifold is used: a corner, an edge's two ends, the face's four corners.
