@@ -4,6 +4,7 @@ add_library(bondsim_solve
   projection.cpp
   step_polynomial.cpp
   serial_kernels.cpp
+  klu_pivoting.cpp
   ida_integrator.cpp
   output_clock.cpp
   event_actions.cpp

@@ -1,4 +1,5 @@
 #include "bondsim/solve/ida_integrator.h"
+#include "bondsim/solve/klu_pivoting.h"
 #include "bondsim/solve/serial_kernels.h"
 
 #include <ida/ida_ls.h>
@@ -96,6 +97,7 @@ IdaIntegrator::IdaIntegrator(const dae::CompiledDae& model, const SolverOptions&
     const auto nnz = static_cast<sunindextype>(std::max<std::size_t>(1, model.jacobian_entries().size()));
     A_.reset(SUNSparseMatrix(n, n, nnz, CSC_MAT, ctx_.get()));
     if (A_) ls_.reset(SUNLinSol_KLU(y_.get(), A_.get(), ctx_.get()));
+    if (ls_) pivot_at_every_setup(ls_.get());
     linear_name_ = "klu";
   } else {
     A_.reset(SUNDenseMatrix(n, n, ctx_.get()));

@@ -6,6 +6,7 @@ add_executable(test_solve
   test_exchange.cpp
   test_holds.cpp
   test_serial_kernels.cpp
+  test_klu_pivoting.cpp
   test_output_clock.cpp
   test_stepping.cpp
 )
