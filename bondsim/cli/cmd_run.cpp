@@ -33,6 +33,7 @@ struct RunArgs {
   std::size_t sparse_threshold = solve::SolverOptions{}.sparse_threshold;
   std::string error_test = "states";
   std::string newton_rate = "step";
+  std::string klu_pivots = "first";
   bool stop_at_outputs = false;
   long max_steps = solve::SolverOptions{}.max_steps;
   CosimArgs cosim;
@@ -51,6 +52,7 @@ int run_command(const RunArgs& a) {
   if (a.linear == "klu") opt.linear_solver = solve::LinearSolverKind::Sparse;
   opt.suppress_algebraic = a.error_test == "states";
   opt.fresh_newton_rate = a.newton_rate == "step";
+  opt.klu_pivot_every_setup = a.klu_pivots == "every";
   opt.stop_at_outputs = a.stop_at_outputs;
   opt.max_steps = a.max_steps;
 
@@ -119,6 +121,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
   sub->add_option("--newton-rate", a->newton_rate,
                   "Newton convergence rate: estimated in each step, or carried over as IDA does")
       ->check(CLI::IsMember({"step", "ida"}));
+  sub->add_option("--klu-pivots", a->klu_pivots,
+                  "KLU: pivot at the first factorisation after a restart and refactor with those "
+                  "pivots (first), or pivot afresh at every factorisation (every)")
+      ->check(CLI::IsMember({"first", "every"}));
   sub->add_flag("--stop-at-outputs", a->stop_at_outputs,
                "end an IDA step at every row, so rows satisfy the equations to the Newton "
                "tolerance (default: rows between steps are interpolated)");

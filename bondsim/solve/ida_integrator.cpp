@@ -97,7 +97,7 @@ IdaIntegrator::IdaIntegrator(const dae::CompiledDae& model, const SolverOptions&
     const auto nnz = static_cast<sunindextype>(std::max<std::size_t>(1, model.jacobian_entries().size()));
     A_.reset(SUNSparseMatrix(n, n, nnz, CSC_MAT, ctx_.get()));
     if (A_) ls_.reset(SUNLinSol_KLU(y_.get(), A_.get(), ctx_.get()));
-    if (ls_) pivot_at_every_setup(ls_.get());
+    if (ls_ && options.klu_pivot_every_setup) pivot_at_every_setup(ls_.get());
     linear_name_ = "klu";
   } else {
     A_.reset(SUNDenseMatrix(n, n, ctx_.get()));
