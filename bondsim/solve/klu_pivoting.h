@@ -5,11 +5,11 @@
 // falls below eps^(2/3).  A pivot that was large when chosen can become tiny as the
 // iteration matrix changes with cj, the state and a contact's onset, and the factors
 // then grow without tripping that test: on models/examples/tilting_deck the solves
-// right after the flat landing left residuals |A x - b| of up to a quarter of |b|, so
-// IDACalcIC's line search failed there (the dense LU pivots at every factorisation and
-// passed).  This replaces the setup by a fresh factorisation with partial pivoting
-// each time, on the symbolic analysis (ordering) of the first one, which the fixed
-// sparsity pattern keeps valid.
+// right before the flat landing left residuals |A x - b| of up to a quarter of |b|, and
+// IDACalcIC's line search failed there.  This replaces the setup by a fresh
+// factorisation with partial pivoting each time, on the symbolic analysis (ordering) of
+// the first one, which the fixed sparsity pattern keeps valid.  Opt-in
+// (SolverOptions::klu_pivot_every_setup; docs/solver.md says why).
 
 #include <sundials/sundials_linearsolver.h>
 
