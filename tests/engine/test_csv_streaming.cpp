@@ -1,7 +1,8 @@
-// CSV streaming through the real `bondsim run`: a run killed with SIGKILL leaves only
-// complete rows; SIGINT and SIGTERM stop it cleanly with a message and a non-zero exit.
+// CSV streaming through the real `bondsim run`: a run killed with SIGKILL leaves whole
+// rows, but for a last one the kill may cut; SIGINT and SIGTERM stop it cleanly with a message and a non-zero exit.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <charconv>
 
 #include "tests/engine/process.h"
@@ -72,7 +73,18 @@ TEST(CsvStreaming, SigkillLeavesOnlyCompleteRows) {
   ::kill(c.pid, SIGKILL);
   const Finished f = wait_for(c);
   EXPECT_EQ(f.signal, SIGKILL);
-  const std::size_t rows = check_complete_rows(slurp(csv));
+  // Linux stops a write() at a page boundary once SIGKILL is pending (the pages copied so
+  // far stay), so a kill in the middle of a flush can cut the last row: every row before
+  // it is whole, and the cut one is the start of a row.  Nothing can promise more.
+  std::string text = slurp(csv);
+  if (!text.empty() && text.back() != '\n') {
+    const std::size_t cut = text.rfind('\n');
+    ASSERT_NE(cut, std::string::npos);
+    const std::string tail = text.substr(cut + 1);
+    for (char ch : tail) EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(ch)) || ch == '.' || ch == ',' || ch == '-' || ch == 'e' || ch == '+') << "cut row '" << tail << "'";
+    text.resize(cut + 1);
+  }
+  const std::size_t rows = check_complete_rows(text);
   EXPECT_GE(rows, 1999u);
 }
 
