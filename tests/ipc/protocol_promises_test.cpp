@@ -38,15 +38,24 @@ class Promises : public TwoProcess {
   }
   static Message next(Connection& c) { return c.receive(deadline_after(10s)); }
 
+  // A server with the fake handler and a client past its handshake: the opening most
+  // promises start from.  The server is kept in `server_` for as long as the test runs.
+  std::unique_ptr<Connection> welcomed_client() {
+    server_ = local_server(server_options());
+    server_->start(fake_handler());
+    auto c = raw_connect(*server_);
+    handshake(*c);
+    return c;
+  }
+
+  std::unique_ptr<Server> server_;
+
   std::shared_ptr<Reactor> reactor_ = std::make_shared<Reactor>();
 };
 
 // protocol.md 2.1: "ERROR: the one it concerns or 0".
 TEST_P(Promises, ErrorCarriesTheSeqOfTheStateItConcerns) {
-  auto server = local_server(server_options());
-  server->start(fake_handler());
-  auto c = raw_connect(*server);
-  handshake(*c);
+  auto c = welcomed_client();
   c->send(State{1, 0.001, fake_joints(1, 6)}, deadline_after(5s));
   ASSERT_TRUE(std::holds_alternative<ProbeReply>(next(*c)));
   c->send(State{2, 0.002, fake_joints(2, 5)}, deadline_after(5s));  // one value short
@@ -58,10 +67,7 @@ TEST_P(Promises, ErrorCarriesTheSeqOfTheStateItConcerns) {
 }
 
 TEST_P(Promises, ErrorAboutARepeatedSeqCarriesThatSeq) {
-  auto server = local_server(server_options());
-  server->start(fake_handler());
-  auto c = raw_connect(*server);
-  handshake(*c);
+  auto c = welcomed_client();
   c->send(State{4, 0.001, fake_joints(4, 6)}, deadline_after(5s));
   ASSERT_TRUE(std::holds_alternative<ProbeReply>(next(*c)));
   c->send(State{3, 0.002, fake_joints(3, 6)}, deadline_after(5s));
@@ -74,10 +80,7 @@ TEST_P(Promises, ErrorAboutARepeatedSeqCarriesThatSeq) {
 
 // A frame that cannot be decoded concerns no STATE: its ERROR carries 0.
 TEST_P(Promises, ErrorAboutAMalformedFrameCarriesZero) {
-  auto server = local_server(server_options());
-  server->start(fake_handler());
-  auto c = raw_connect(*server);
-  handshake(*c);
+  auto c = welcomed_client();
   c->send(State{1, 0.001, fake_joints(1, 6)}, deadline_after(5s));
   ASSERT_TRUE(std::holds_alternative<ProbeReply>(next(*c)));
   std::vector<std::uint8_t> junk{'G', 'E', 'T', ' '};
@@ -91,10 +94,7 @@ TEST_P(Promises, ErrorAboutAMalformedFrameCarriesZero) {
 
 // protocol.md 2.1: the client's numbers only have to increase; a gap is not an error.
 TEST_P(Promises, SequenceNumbersMayStartAnywhereAndSkip) {
-  auto server = local_server(server_options());
-  server->start(fake_handler());
-  auto c = raw_connect(*server);
-  handshake(*c);
+  auto c = welcomed_client();
   for (std::uint64_t seq : {7u, 8u, 10u}) {
     c->send(State{seq, fake_time(seq), fake_joints(seq, 6)}, deadline_after(5s));
     const Message m = next(*c);
@@ -106,7 +106,7 @@ TEST_P(Promises, SequenceNumbersMayStartAnywhereAndSkip) {
   const Message m = next(*c);
   ASSERT_TRUE(std::holds_alternative<Bye>(m));
   EXPECT_EQ(std::get<Bye>(m).seq, 10u);
-  const auto end = server->wait_for(10s);
+  const auto end = server_->wait_for(10s);
   ASSERT_TRUE(end.has_value());
   EXPECT_EQ(end->end, SessionEnd::Bye) << end->message;
   EXPECT_EQ(end->states, 3u);
@@ -114,10 +114,7 @@ TEST_P(Promises, SequenceNumbersMayStartAnywhereAndSkip) {
 
 // protocol.md 2.1: a client's BYE carries the seq of the last STATE it sent.
 TEST_P(Promises, ClientByeMustCarryTheLastSeq) {
-  auto server = local_server(server_options());
-  server->start(fake_handler());
-  auto c = raw_connect(*server);
-  handshake(*c);
+  auto c = welcomed_client();
   c->send(State{1, 0.001, fake_joints(1, 6)}, deadline_after(5s));
   ASSERT_TRUE(std::holds_alternative<ProbeReply>(next(*c)));
   c->send(Bye{5}, deadline_after(5s));
@@ -127,7 +124,7 @@ TEST_P(Promises, ClientByeMustCarryTheLastSeq) {
   EXPECT_NE(e->text.find("error: BYE seq 5 after STATE seq 1, expected the seq of the last STATE sent (1)"),
             std::string::npos)
       << e->text;
-  const auto end = server->wait_for(10s);
+  const auto end = server_->wait_for(10s);
   ASSERT_TRUE(end.has_value());
   EXPECT_EQ(end->end, SessionEnd::ProtocolError) << end->message;
 }
