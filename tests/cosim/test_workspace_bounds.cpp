@@ -8,7 +8,9 @@
 #include <random>
 
 #include "visual/scene/kinematics.h"
+#include "visual/script/build_scene.h"
 #include "visual/script/load_script.h"
+#include "visual/script/parser.h"
 #include "visual/serve/scene_service.h"
 #include "visual/serve/workspace_bounds.h"
 
@@ -44,7 +46,7 @@ std::vector<bv::Pose> sample_poses(const bv::Scene& scene, int random_count) {
     }
     poses.push_back(q);
   }
-  // Corners of the limit box (3^n poses, n <= 6: 729).
+  // Corners of the limit box (3^n poses, n <= 10: 59049).
   std::size_t total = 1;
   for (Eigen::Index j = 0; j < n; ++j) total *= 3;
   for (std::size_t c = 0; c < total; ++c) {
@@ -84,6 +86,44 @@ TEST(CosimWorkspaceBounds, PendulumEveryAngleIsInside) {
     EXPECT_LE(far, w.sphere.radius + 1e-3) << name;
     EXPECT_LT(w.sphere.radius, 1.05 * far) << name;  // a full turn reaches the bound
   }
+}
+
+TEST(CosimWorkspaceBounds, JointTreeEveryReachablePoseIsInside) {
+  // A branching arm (joints 3 and 2 both on body 1, 4 on 2) and a free box: three
+  // prismatic and three revolute joints, the first on the base.
+  bv::BuildOptions options;
+  options.env_parts = "";
+  const bv::Scene scene = bv::build_scene(bv::parse_script_text(R"(
+Robot T (euler -90 -90 90)
+  Joint 1 (shift z 300) revolute z
+  Joint 2 (shift x 100 z 200) revolute y
+  Joint 3 (shift x -50 y 80) prismatic x on 1
+  Joint 4 (shift x 400) revolute z on 2
+  Joint 5 (shift x 900 z 40) prismatic x on 0
+  Joint 6 prismatic y
+  Joint 7 prismatic z
+  Joint 8 revolute x
+  Joint 9 revolute y
+  Joint 10 revolute z
+  maximum (170 120 60 180 150 100 50 180 180 180)
+;
+cube Block 200 60 60;
+cube Box 80 80 80;
+Set T#1 add Block;
+Set T#3 add Block (shift x -100);
+Set T#4 add Block (euler 0 -90 0);
+Set T#10 add Box (shift x -40 y -40 z -40);
+Render T#1; Render T#3; Render T#4; Render T#10;
+)",
+                                                                 "tree.scn"),
+                                          options);
+  const bv::WorkspaceBounds w = bv::reachable_workspace(scene);
+  EXPECT_TRUE(w.warnings.empty());
+  const double far = farthest(scene, w.sphere, sample_poses(scene, 2000));
+  EXPECT_LE(far, w.sphere.radius + 1e-3);
+  // One sphere per branch on the base, then the sphere holding both: 1.13 times the
+  // sampled reach (a single sphere summing every offset in joint order is 1.56 times).
+  EXPECT_LT(w.sphere.radius, 1.3 * far);
 }
 
 TEST(CosimWorkspaceBounds, EnclosingSphereHoldsBoth) {

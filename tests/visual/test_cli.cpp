@@ -101,6 +101,22 @@ TEST(Cli, CheckPrintsTheModel) {
   EXPECT_EQ(r.err, "");
 }
 
+TEST(Cli, CheckAndProbeAJointTree) {
+  bt::TempDir d;
+  const auto file = d.write("hand.scn",
+                            "Robot Hand\n  Joint 1 (shift z 100) revolute z\n"
+                            "  Joint 2 (shift y 20) prismatic y\n  Joint 3 (shift y -20) prismatic y on 1\n;\n"
+                            "Probe F2 Hand#2; Probe F3 Hand#3;\n");
+  const Outcome c = run({"check", file.string()});
+  ASSERT_EQ(c.code, 0) << c.err;
+  EXPECT_NE(c.out.find("  3 prismatic along y, frame at (0, -20, 0) mm in body 1, initial 0 mm"), std::string::npos)
+      << c.out;
+  // Joint 1 at 90 deg turns both fingers: +y goes to -x.
+  const Outcome p = run({"probe", file.string(), "--pose", "90,5,-7"});
+  ASSERT_EQ(p.code, 0) << p.err;
+  EXPECT_EQ(p.out, "F2 -25.000000000 0.000000000 100.000000000\nF3 27.000000000 0.000000000 100.000000000\n");
+}
+
 TEST(Cli, CheckListsThePartsWithTriangleCounts) {
   const Outcome r = run({"check", script("abb_irb1600_12.scn")});
   ASSERT_EQ(r.code, 0) << r.err;

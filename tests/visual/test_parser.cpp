@@ -209,6 +209,22 @@ TEST(Parser, KeywordsAndAxisLettersAreCaseInsensitive) {
   EXPECT_TRUE(nth<ast::ProbeDecl>(s, 4).local.steps.empty());
 }
 
+TEST(Parser, JointOnABody) {
+  const ast::Script s = parse(
+      "Robot R\n  Joint 1 revolute z\n  Joint 2 (shift x 5) revolute y ON 0\n"
+      "  Joint 3 prismatic x on 1 Joint 4 revolute z\n  maximum (1 2 3 4);");
+  ASSERT_EQ(s.system.joints.size(), 4u);
+  EXPECT_EQ(s.system.joints[0].parent, 0);
+  EXPECT_EQ(s.system.joints[0].parent_loc.line, 0);  // not written
+  EXPECT_EQ(s.system.joints[1].parent, 0);
+  EXPECT_EQ(s.system.joints[1].parent_loc.line, 3);
+  EXPECT_EQ(s.system.joints[1].parent_loc.column, 37);
+  EXPECT_EQ(s.system.joints[2].parent, 1);
+  EXPECT_EQ(s.system.joints[3].parent, 3);  // the default: the joint before
+  expect_step(s.system.joints[1].offset.steps.at(0), Kind::Shift, 5, 0, 0);
+  EXPECT_EQ(s.system.maximum.size(), 4u);
+}
+
 TEST(Parser, NamesAreCaseSensitiveAndKeptAsWritten) {
   const ast::Script s = parse("Project Sys; cube Box 1 1 1; set BOX add Box;");
   EXPECT_EQ(nth<ast::SetDecl>(s, 1).target.text, "BOX");

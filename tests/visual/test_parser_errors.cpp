@@ -65,7 +65,10 @@ TEST(ParserErrors, UnterminatedStatement) {
             "t.scn:2:32: error: end of file, expected ';' to end the Probe statement begun at "
             "2:1");
   EXPECT_EQ(error_of("Project P Joint 1 revolute z 12;"),
-            "t.scn:1:30: error: '12', expected Joint, initial, maximum or ';' in the Project "
+            "t.scn:1:30: error: '12', expected 'on', Joint, initial, maximum or ';' in the "
+            "Project statement begun at 1:1");
+  EXPECT_EQ(error_of("Project P Joint 1 revolute z on 0 12;"),
+            "t.scn:1:35: error: '12', expected Joint, initial, maximum or ';' in the Project "
             "statement begun at 1:1");
 }
 
@@ -113,6 +116,31 @@ TEST(ParserErrors, JointForms) {
             "t.scn:1:40: error: second 'maximum' list, expected one (the first is at 1:28)");
   EXPECT_EQ(error_of("Robot R Joint 1 revolute z initial 0;"),
             "t.scn:1:36: error: '0', expected '(' after 'initial'");
+}
+
+TEST(ParserErrors, JointOnABodyThatIsNotEarlier) {
+  EXPECT_EQ(error_of("Robot R\n  Joint 1 revolute z\n  Joint 2 revolute y\n"
+                     "  Joint 3 (shift x 1) revolute x on 3;"),
+            "t.scn:4:37: error: body 3 after 'on', expected a body from 0 to 2 (joint 3 hangs on "
+            "the base, 0, or on an earlier joint's body)");
+  EXPECT_EQ(error_of("Robot R Joint 1 revolute z Joint 2 revolute y on 7;"),
+            "t.scn:1:50: error: body 7 after 'on', expected a body from 0 to 1 (joint 2 hangs on "
+            "the base, 0, or on an earlier joint's body)");
+  EXPECT_EQ(error_of("Robot R Joint 1 revolute z on 1;"),
+            "t.scn:1:31: error: body 1 after 'on', expected body 0 (joint 1 hangs on the base, 0, "
+            "or on an earlier joint's body)");
+  EXPECT_EQ(error_of("Robot R Joint 1 revolute z on -1;"),
+            "t.scn:1:31: error: '-1' after 'on', expected body 0 (joint 1 hangs on the base, 0, "
+            "or on an earlier joint's body)");
+  EXPECT_EQ(error_of("Robot R Joint 1 revolute z Joint 2 revolute z on 0.5;"),
+            "t.scn:1:50: error: '0.5' after 'on', expected a body from 0 to 1 (joint 2 hangs on "
+            "the base, 0, or on an earlier joint's body)");
+  EXPECT_EQ(error_of("Robot R Joint 1 revolute z Joint 2 revolute z on R#1;"),
+            "t.scn:1:50: error: 'R#1', expected a body from 0 to 1 after 'on' (joint 2 hangs on "
+            "the base, 0, or on an earlier joint's body)");
+  EXPECT_EQ(error_of("Robot R Joint 1 revolute z Joint 2 revolute z on;"),
+            "t.scn:1:49: error: ';', expected a body from 0 to 1 after 'on' (joint 2 hangs on "
+            "the base, 0, or on an earlier joint's body)");
 }
 
 TEST(ParserErrors, SystemStatement) {

@@ -61,7 +61,7 @@ void print(const Scene& scene, std::ostream& out) {
   out << "joints\n";
   for (const auto& j : scene.joints) {
     out << "  " << j.index << ' ' << (j.type == JointType::Revolute ? "revolute about " : "prismatic along ")
-        << axis_name(j.axis) << ", frame at " << placement(j.offset) << " in body " << j.index - 1
+        << axis_name(j.axis) << ", frame at " << placement(j.offset) << " in body " << j.parent
         << ", initial " << joint_value(j, j.initial) << ", limit "
         << (j.limit > 0 ? "+-" + joint_value(j, j.limit) : std::string("none")) << '\n';
   }

@@ -42,7 +42,14 @@ std::vector<Eigen::Isometry3d> body_frames(const Scene& scene, const Pose& pose)
   frames.push_back(Eigen::Isometry3d::Identity());
   for (std::size_t k = 0; k < scene.joints.size(); ++k) {
     const Joint& j = scene.joints[k];
-    frames.push_back(frames.back() * j.offset * joint_motion(j, pose[static_cast<Eigen::Index>(k)]));
+    if (j.parent < 0 || static_cast<std::size_t>(j.parent) > k)
+      throw std::invalid_argument("joint " + std::to_string(k + 1) + " hangs on body " +
+                                  std::to_string(j.parent) + ", expected a body from 0 to " +
+                                  std::to_string(k));
+    // frames may reallocate on push_back: compose before appending.
+    const Eigen::Isometry3d m = frames[static_cast<std::size_t>(j.parent)] * j.offset *
+                                joint_motion(j, pose[static_cast<Eigen::Index>(k)]);
+    frames.push_back(m);
   }
   return frames;
 }

@@ -4,9 +4,10 @@
 // scene units: radians for revolute joints, millimetres for prismatic ones.
 //
 // Body k's frame in the model (system) frame is
-//   M_k = M_(k-1) * offset_k * motion_k(q_k),   M_0 = identity,
-// where motion_k is the rotation by q_k about joint k's axis (revolute) or the
-// translation by q_k along it (prismatic).  In the viewer frame it is system * M_k.
+//   M_k = M_m * offset_k * motion_k(q_k),   M_0 = identity,
+// where m is the body joint k hangs on (Joint::parent, k-1 in a chain) and motion_k is
+// the rotation by q_k about joint k's axis (revolute) or the translation by q_k along it
+// (prismatic).  In the viewer frame it is system * M_k.
 // A probe's coordinates are M_refer^-1 * M_body * local.translation(), in mm.
 
 #include <Eigen/Core>
@@ -22,7 +23,8 @@ using Pose = Eigen::VectorXd;
 
 Eigen::Isometry3d joint_motion(const Joint& joint, double q);
 
-// Throws std::invalid_argument if pose.size() != scene.joints.size().
+// Throws std::invalid_argument if pose.size() != scene.joints.size(), or if a joint's
+// parent is not an earlier body (a hand-built Scene).
 std::vector<Eigen::Isometry3d> body_frames(const Scene& scene, const Pose& pose);
 
 // The same frames in the viewer frame (scene.system applied): what the renderer draws.

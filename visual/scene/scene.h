@@ -26,9 +26,12 @@ struct Mesh {
 
 enum class JointType { Revolute, Prismatic };
 
+// Joint k moves body k relative to body `parent` (the scripts' `on m`; k-1 unless written),
+// so the joints form a tree rooted at body 0 whose parents always come first.
 struct Joint {
   int index = 0;                 // 1-based, as in the script
-  Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();  // frame k in frame k-1 at zero pose
+  int parent = 0;                // body it hangs on: 0 (the base) .. index - 1
+  Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();  // frame k in body parent's frame at zero pose
   JointType type = JointType::Revolute;
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           // unit, in frame k
   double initial = 0.0;          // rad or mm
@@ -79,7 +82,7 @@ struct Scene {
   std::string system_name;       // "ABB_IRB1600_12"
   std::string source_file;       // the script it came from
   Eigen::Isometry3d system = Eigen::Isometry3d::Identity();  // model frame in viewer frame
-  std::vector<Joint> joints;     // joints[k-1] is joint k; chain order
+  std::vector<Joint> joints;     // joints[k-1] is joint k; each parent before its children
   std::vector<Body> bodies;      // bodies[k] is body k; size == joints.size() + 1
   std::vector<Probe> probes;
   std::vector<ContactPair> contacts;  // one per Contact statement, in script order

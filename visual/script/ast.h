@@ -48,6 +48,8 @@ struct JointDecl {
   Transform offset;
   JointType type = JointType::Revolute;
   int axis = 2;  // 0 = x, 1 = y, 2 = z
+  int parent = 0;      // the body it hangs on: "on m", else index - 1
+  SourceLoc parent_loc;  // of m when written
 };
 
 // "Project NAME (T) Joint ... initial (...) maximum (...) ;"  (or Robot).

@@ -107,6 +107,7 @@ class Builder {
       const ast::JointDecl& jd = sys.joints[k];
       Joint j;
       j.index = jd.index;
+      j.parent = jd.parent;
       j.offset = evaluate_transform(jd.offset);
       j.type = jd.type;
       j.axis = Eigen::Vector3d::Unit(jd.axis);

@@ -1,5 +1,6 @@
 #include "visual/script/parser.h"
 
+#include <cmath>
 #include <string>
 
 #include "visual/script/keywords.h"
@@ -73,6 +74,9 @@ class Parser {
     sys.name = in_.declared_name("a system name after '" + kw.text + "'");
     sys.transform = in_.optional_transform();
     SourceLoc initial_loc, maximum_loc;
+    // What may still follow the last joint read ("'on', " after its axis): named in the
+    // message when something else comes.
+    std::string joint_rest;
     for (;;) {
       const Token& t = in_.peek();
       if (t.kind == TokenKind::Semicolon) {
@@ -80,13 +84,14 @@ class Parser {
         break;
       }
       if (t.kind == TokenKind::End) break;
-      if (t.kind != TokenKind::Word)
-        in_.fail(t, "Joint, initial, maximum or ';' in the " + kw.text + " statement begun at " +
-                 format_line_column(kw.loc));
+      const std::string expected = joint_rest + "Joint, initial, maximum or ';' in the " + kw.text +
+                                   " statement begun at " + format_line_column(kw.loc);
+      if (t.kind != TokenKind::Word) in_.fail(t, expected);
       const std::string word = to_lower(t.text);
       if (word == "joint") {
-        sys.joints.push_back(parse_joint(static_cast<int>(sys.joints.size()) + 1));
+        sys.joints.push_back(parse_joint(static_cast<int>(sys.joints.size()) + 1, joint_rest));
       } else if (word == "initial" || word == "maximum") {
+        joint_rest.clear();
         auto& list = word == "initial" ? sys.initial : sys.maximum;
         auto& where = word == "initial" ? initial_loc : maximum_loc;
         if (where.line > 0)
@@ -100,8 +105,7 @@ class Parser {
       } else if (is_statement_keyword(t.text)) {
         break;  // the joint list may end at the next statement (Table 2)
       } else {
-        in_.fail(t, "Joint, initial, maximum or ';' in the " + kw.text + " statement begun at " +
-                 format_line_column(kw.loc));
+        in_.fail(t, expected);
       }
     }
     const std::size_t n = sys.joints.size();
@@ -128,7 +132,8 @@ class Parser {
     return s;
   }
 
-  ast::JointDecl parse_joint(int expected_index) {
+  // "Joint k [(T)] TYPE AXIS [on m]"; `rest` gets what the joint could still have taken.
+  ast::JointDecl parse_joint(int expected_index, std::string& rest) {
     const Token& kw = in_.next();
     ast::JointDecl j;
     j.loc = kw.loc;
@@ -154,7 +159,30 @@ class Parser {
     j.axis = axis.kind == TokenKind::Word ? axis_letter(axis.text) : -1;
     if (j.axis < 0) in_.fail(axis, "an axis x, y or z (the joint axis)");
     in_.next();
+    j.parent = expected_index - 1;
+    rest = "'on', ";
+    if (in_.at_word("on")) {
+      in_.next();
+      j.parent_loc = in_.peek().loc;
+      j.parent = parent_body(expected_index);
+      rest.clear();
+    }
     return j;
+  }
+
+  // The m of "on m": the base (0) or the body of a joint before joint k.
+  int parent_body(int k) {
+    const Token& t = in_.peek();
+    const std::string range = k == 1 ? "body 0" : "a body from 0 to " + std::to_string(k - 1);
+    const std::string why = " (joint " + std::to_string(k) +
+                            " hangs on the base, 0, or on an earlier joint's body)";
+    if (t.kind != TokenKind::Number) in_.fail(t, range + " after 'on'" + why);
+    const double m = in_.next().number;
+    if (m != std::floor(m) || m < 0)
+      throw SourceError(t.loc, "'" + t.text + "' after 'on', expected " + range + why);
+    if (m >= k)
+      throw SourceError(t.loc, "body " + t.text + " after 'on', expected " + range + why);
+    return static_cast<int>(m);
   }
 
 

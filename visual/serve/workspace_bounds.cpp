@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <vector>
 
 namespace bondsim::visual {
 
@@ -22,45 +24,65 @@ WorkspaceBounds reachable_workspace(const Scene& scene) {
     for (const Mesh& mesh : scene.bodies[0].meshes)
       for (const Eigen::Vector3f& p : mesh.positions) base.extend(scene.system * p.cast<double>());
 
+  const std::size_t n = scene.bodies.empty() ? 0 : std::min(scene.joints.size(), scene.bodies.size() - 1);
+  // Per body k >= 1: the joint r on the base whose branch holds it, the centre c of that
+  // branch (in r's frame before its motion) and the bound on |origin of frame k - c|
+  // (plus prismatic travel) along the path.
+  std::vector<std::size_t> root(n + 1, 0);
+  std::vector<Eigen::Vector3d> centre(n + 1, Eigen::Vector3d::Zero());
+  std::vector<double> chain(n + 1, 0.0);
+  std::vector<Sphere> branch(n + 1, Sphere{Eigen::Vector3d::Zero(), 0.0});
+  std::vector<bool> branch_moving(n + 1, false);
+  for (std::size_t k = 1; k <= n; ++k) {
+    const Joint& joint = scene.joints[k - 1];
+    if (joint.parent < 0 || static_cast<std::size_t>(joint.parent) >= k)
+      throw std::invalid_argument("joint " + std::to_string(k) + " hangs on body " +
+                                  std::to_string(joint.parent) + ", expected an earlier body");
+    const auto m = static_cast<std::size_t>(joint.parent);
+    if (m == 0) {
+      root[k] = k;
+      // The first child joint of k fixes the centre on k's axis.
+      for (std::size_t a = k + 1; a <= n; ++a)
+        if (static_cast<std::size_t>(scene.joints[a - 1].parent) == k) {
+          if (joint.type == JointType::Revolute)
+            centre[k] = scene.joints[a - 1].offset.translation().dot(joint.axis) * joint.axis;
+          break;
+        }
+      branch[k].center = scene.system * (joint.offset * centre[k]);
+    } else {
+      root[k] = root[m];
+      const Eigen::Vector3d& t = joint.offset.translation();
+      chain[k] = chain[m] + (m == root[k] ? (t - centre[root[k]]).norm() : t.norm());
+    }
+    if (joint.type == JointType::Prismatic) {
+      if (joint.limit > 0.0)
+        chain[k] += joint.limit;
+      else
+        out.warnings.push_back("joint " + std::to_string(joint.index) +
+                               " is prismatic without a `maximum`: the camera frames it at zero travel "
+                               "(use --distance and --target for a wider view)");
+    }
+    const Body& body = scene.bodies[k];
+    if (!body.rendered) continue;
+    const Eigen::Vector3d& c = centre[root[k]];
+    double reach = 0.0;
+    for (const Mesh& mesh : body.meshes)
+      for (const Eigen::Vector3f& p : mesh.positions) {
+        // A branch's first body's own points are measured from c itself (its joint's
+        // motion keeps that distance); later bodies' from their frame's origin.
+        const Eigen::Vector3d v = p.cast<double>();
+        reach = std::max(reach, root[k] == k ? (v - c).norm() + chain[k] : v.norm());
+      }
+    Sphere& s = branch[root[k]];
+    s.radius = std::max(s.radius, root[k] == k ? reach : chain[k] + reach);
+    branch_moving[root[k]] = true;
+  }
   Sphere moving{Eigen::Vector3d::Zero(), 0.0};
   bool any_moving = false;
-  if (!scene.joints.empty()) {
-    // Frame 1 coordinates (joint 1's frame before its motion).  A revolute joint 1 turns
-    // everything after it about its axis, which keeps each point's distance from any
-    // point c on the axis: so the centre is the axis point nearest joint 2's origin.
-    const Joint& first = scene.joints[0];
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    if (first.type == JointType::Revolute && scene.joints.size() >= 2) {
-      const Eigen::Vector3d t2 = scene.joints[1].offset.translation();
-      c = t2.dot(first.axis) * first.axis;
-    }
-    moving.center = scene.system * (first.offset * c);
-    double chain = 0.0;  // bound on |origin of frame k - c| (plus prismatic travel)
-    for (std::size_t k = 1; k < scene.bodies.size() && k <= scene.joints.size(); ++k) {
-      const Joint& joint = scene.joints[k - 1];
-      if (k == 2) chain += (joint.offset.translation() - c).norm();
-      if (k >= 3) chain += joint.offset.translation().norm();
-      if (joint.type == JointType::Prismatic) {
-        if (joint.limit > 0.0)
-          chain += joint.limit;
-        else
-          out.warnings.push_back("joint " + std::to_string(joint.index) +
-                                 " is prismatic without a `maximum`: the camera frames it at zero travel "
-                                 "(use --distance and --target for a wider view)");
-      }
-      const Body& body = scene.bodies[k];
-      if (!body.rendered) continue;
-      double reach = 0.0;
-      for (const Mesh& mesh : body.meshes)
-        for (const Eigen::Vector3f& p : mesh.positions) {
-          // Body 1's own points are measured from c itself (joint 1's motion keeps that
-          // distance); later bodies' from their frame's origin.
-          const Eigen::Vector3d v = p.cast<double>();
-          reach = std::max(reach, k == 1 ? (v - c).norm() + chain : v.norm());
-        }
-      moving.radius = std::max(moving.radius, k == 1 ? reach : chain + reach);
-      any_moving = true;
-    }
+  for (std::size_t r = 1; r <= n; ++r) {
+    if (!branch_moving[r]) continue;
+    moving = any_moving ? enclosing_sphere(moving, branch[r]) : branch[r];
+    any_moving = true;
   }
   if (any_moving && !base.isEmpty())
     out.sphere = enclosing_sphere(bounding_sphere(base), moving);

@@ -4,14 +4,17 @@
 // The camera must not move during the run, and the bodies must never leave the picture.
 //
 // The bound is a sphere in the viewer frame around the reachable workspace of the joint
-// chain.  Its centre c is on joint 1's axis, level with joint 2's origin (a revolute
-// joint 1 turns everything after it about that axis, which keeps every distance from
-// c); every point v (mm, in body k's frame) lies within |t_2 - c| + |t_3| + ... + |t_k|
-// + |v| of c, t_j being joint j's offset translation, because rotations keep lengths;
-// a prismatic joint adds its travel, |q_j| <= its `maximum` (a prismatic joint 1 puts
-// c at joint 1's origin).  The base (body 0) does not move and adds its own box.  The
-// sphere holds every pose the joints can take, so it is larger than any one motion
-// needs; the camera options (--distance, --target, ...) frame tighter views.
+// tree: one sphere per joint r hanging on the base, around the branch it carries, and
+// the sphere enclosing them all.  A branch's centre c is on joint r's axis, level with
+// the origin of r's first child joint (a revolute joint r turns everything after it
+// about that axis, which keeps every distance from c); every point v (mm, in body k's
+// frame) lies within |t_a - c| + |t_b| + ... + |t_k| + |v| of c, a, b, ..., k being the
+// joints on the path from r's child a down to k and t_j joint j's offset translation,
+// because rotations keep lengths; a prismatic joint adds its travel, |q_j| <= its
+// `maximum` (a prismatic joint r puts c at joint r's origin).  For a chain that is
+// joint 1's axis level with joint 2's origin.  The base (body 0) does not move and adds
+// its own box.  The sphere holds every pose the joints can take, so it is larger than
+// any one motion needs; the camera options (--distance, --target, ...) frame tighter views.
 
 #include <string>
 #include <vector>
