@@ -68,6 +68,8 @@ IdaIntegrator::IdaIntegrator(const dae::CompiledDae& model, const SolverOptions&
       residual_workspace_(model.residual()),
       jacobian_workspace_(model.jacobian()),
       root_workspace_(model.roots()),
+      truth_workspace_(model.truth()),
+      fallback_modes_(model.relations().size(), 0.0),
       ctx_(make_context()) {
   const auto n = static_cast<sunindextype>(model.size());
   y_.reset(N_VNew_Serial(n, ctx_.get()));
@@ -249,18 +251,37 @@ int IdaIntegrator::newton_converged(int iteration, double correction_norm, doubl
   return rate / (1.0 - rate) * correction_norm <= tol ? SUN_NLS_SUCCESS : SUN_NLS_CONTINUE;
 }
 
+// A branch held by its mode can be undefined past its relation's boundary (k max(d, 0)^1.5
+// is NaN in the mode d >= 0 once d < 0): IDA cannot then complete a step across the
+// root, and halves its steps towards it until they vanish.  At such a point the
+// relations' own values select the branches that are defined there; root finding still
+// locates the crossing inside the step, and the restart there switches the modes.
+bool IdaIntegrator::modes_holding_at(double t, const double* y, const double* yp) {
+  if (fallback_modes_.empty()) return false;
+  truth_workspace_.run(at(t, y, yp));
+  bool differ = false;
+  for (std::size_t k = 0; k < fallback_modes_.size(); ++k) {
+    fallback_modes_[k] = truth_workspace_.root(k);
+    differ = differ || fallback_modes_[k] != held_.modes[k];
+  }
+  return differ;
+}
+
 int IdaIntegrator::residual(double t, const double* y, const double* yp, double* r) {
   if (stop_requested()) return -1;
-  residual_workspace_.run(at(t, y, yp));
-  bool finite = true;
-  for (std::size_t i = 0; i < residual_workspace_.roots(); ++i) {
-    r[i] = residual_workspace_.root(i);
-    if (!std::isfinite(r[i]) && finite) {
-      finite = false;
-      if (!nonfinite_.seen) nonfinite_ = {true, i, t, r[i]};
+  const auto run = [&](const double* modes) {
+    residual_workspace_.run({t, y, yp, held_.inputs, modes});
+    bool finite = true;
+    for (std::size_t i = 0; i < residual_workspace_.roots(); ++i) {
+      r[i] = residual_workspace_.root(i);
+      finite = finite && std::isfinite(r[i]);
     }
-  }
-  return finite ? 0 : 1;  // 1: recoverable, IDA retries with a smaller step
+    return finite;
+  };
+  if (run(held_.modes) || (modes_holding_at(t, y, yp) && run(fallback_modes_.data()))) return 0;
+  for (std::size_t i = 0; i < residual_workspace_.roots() && !nonfinite_.seen; ++i)
+    if (!std::isfinite(r[i])) nonfinite_ = {true, i, t, r[i]};
+  return 1;  // recoverable: IDA retries with a smaller step
 }
 
 double IdaIntegrator::last_step() const {
@@ -301,20 +322,34 @@ int IdaIntegrator::jacobian(double t, double cj, const double* y, const double* 
     if (e.dyp != dae::JacobianEntry::kZero) v += cj * jacobian_workspace_[e.dyp];
     return v;
   };
-  if (sparse_) {
-    sunindextype* colptr = SUNSparseMatrix_IndexPointers(J);
-    sunindextype* rowval = SUNSparseMatrix_IndexValues(J);
-    double* data = SUNSparseMatrix_Data(J);
-    const auto& starts = model_.column_starts();
-    for (std::size_t c = 0; c < starts.size(); ++c) colptr[c] = starts[c];
-    for (std::size_t k = 0; k < entries.size(); ++k) {
-      rowval[k] = entries[k].row;
-      data[k] = value(entries[k]);
+  // Fills J; false if an entry is inf or NaN.
+  auto fill = [&] {
+    bool finite = true;
+    if (sparse_) {
+      sunindextype* colptr = SUNSparseMatrix_IndexPointers(J);
+      sunindextype* rowval = SUNSparseMatrix_IndexValues(J);
+      double* data = SUNSparseMatrix_Data(J);
+      const auto& starts = model_.column_starts();
+      for (std::size_t c = 0; c < starts.size(); ++c) colptr[c] = starts[c];
+      for (std::size_t k = 0; k < entries.size(); ++k) {
+        rowval[k] = entries[k].row;
+        data[k] = value(entries[k]);
+        finite = finite && std::isfinite(data[k]);
+      }
+    } else {
+      SUNMatZero(J);
+      double** cols = SUNDenseMatrix_Cols(J);
+      for (const dae::JacobianEntry& e : entries) {
+        cols[e.col][e.row] = value(e);
+        finite = finite && std::isfinite(cols[e.col][e.row]);
+      }
     }
-  } else {
-    SUNMatZero(J);
-    double** cols = SUNDenseMatrix_Cols(J);
-    for (const dae::JacobianEntry& e : entries) cols[e.col][e.row] = value(e);
+    return finite;
+  };
+  // As in residual(): past a relation's boundary the held branch may be undefined.
+  if (!fill() && modes_holding_at(t, y, yp)) {
+    jacobian_workspace_.run({t, y, yp, held_.inputs, fallback_modes_.data()});
+    fill();
   }
   return 0;
 }

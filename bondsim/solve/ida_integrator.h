@@ -86,11 +86,15 @@ class IdaIntegrator {
     return {t, y, yp, held_.inputs, held_.modes};
   }
   class Holding;
+  // Where the held modes give an inf or NaN, the modes the relations hold at that point
+  // (into fallback_modes_); false if they are the held ones.
+  bool modes_holding_at(double t, const double* y, const double* yp);
 
   const dae::CompiledDae& model_;
   const SolverOptions options_;
   HeldSignals held_;
-  dae::TapeWorkspace residual_workspace_, jacobian_workspace_, root_workspace_;
+  dae::TapeWorkspace residual_workspace_, jacobian_workspace_, root_workspace_, truth_workspace_;
+  std::vector<double> fallback_modes_;
   ContextHandle ctx_;
   VectorHandle y_, yp_, id_, dky_;
   MatrixHandle A_;

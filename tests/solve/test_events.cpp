@@ -123,3 +123,40 @@ TEST(Events, InitialModeFollowsTheConsistentState) {
   EXPECT_DOUBLE_EQ(rec.at(0, "Fc"), 10.0);
   EXPECT_GT(rec.at(5, "x"), -0.01);
 }
+
+TEST(Events, ABranchUndefinedPastItsBoundaryDoesNotStopTheStep) {
+  // A mass at speed v0 against a Hunt-Crossley wall without damping: depth d = -x,
+  // F = k max(d, 0)^1.5.  max() is an event (d >= 0); in its mode d >= 0 the branch
+  // d^1.5 is NaN once d < 0, i.e. in every step across the separation.  The mass must
+  // still leave: energy m v^2 / 2 + k d^2.5 / 2.5 is conserved, so it leaves at -v0 after
+  // T = 2 (dm / v0) I, dm = (5 m v0^2 / (4 k))^0.4 the deepest point and
+  // I = int_0^1 (1 - u^2.5)^(-1/2) du = B(1/p, 1/2) / p with p = 2.5.
+  const double m = 1.0, k = 1e8, v0 = 1.0, x0 = 0.01;
+  SystemBuilder b;
+  const ExprId x = b.unknown("x", x0, true), v = b.unknown("v", -v0, true);
+  const ExprId F = b.unknown("F");
+  const ExprId d = b.neg(x);
+  b.eq(b.der(x), v);
+  b.eq(b.mul(b.c(m), b.der(v)), F);
+  b.eq(F, b.mul(b.c(k), b.bin(Op::Pow, b.select(b.bin(Op::Ge, d, b.c(0.0)), d, b.c(0.0)), b.c(1.5))), "wall");
+  b.output("v_mps", v);
+  const dae::CompiledDae model(dae::analyse(b.take()));
+  ASSERT_EQ(model.relations().size(), 1u);
+  solve::Simulator sim(model, options(0.05, 0.001));
+  Recorder rec;
+  sim.add_observer(rec);
+  const solve::RunOutcome o = sim.run();
+  ASSERT_EQ(o.end, solve::RunEnd::Completed) << o.message;
+  ASSERT_EQ(rec.events.size(), 2u);
+  const double p = 2.5, dm = std::pow(5 * m * v0 * v0 / (4 * k), 0.4);
+  const double I = std::tgamma(1 / p) * std::sqrt(std::numbers::pi) / (p * std::tgamma(1 / p + 0.5));
+  const double t_on = x0 / v0, T = 2 * dm / v0 * I;
+  // Event times within the integration error (rtol 1e-10 on ~1e-2 m at 1 m/s: ~1e-12 s)
+  // and IDA's root tolerance: measured 2.7e-16 s and 4.6e-13 s (T = 2.03 ms); 1e-9 s
+  // leaves margin.  Without the branches that hold past the boundary the run stagnated
+  // at the separation.
+  EXPECT_NEAR(rec.events[0].first, t_on, 1e-9);
+  EXPECT_NEAR(rec.events[1].first - rec.events[0].first, T, 1e-9);
+  // It leaves with the speed it came with (no damping): measured 2.1e-9 of v0.
+  EXPECT_NEAR(rec.at(rec.t.size() - 1, "v_mps"), v0, 1e-8);
+}
