@@ -112,3 +112,70 @@ TEST(Exchange, StopRequestEndsTheRunAfterTheLastCompleteRow) {
   ASSERT_EQ(rec.t.size(), 6u);  // 0 .. 0.5
   EXPECT_NEAR(rec.t.back(), 0.5, 1e-12);
 }
+
+namespace {
+
+// Sets the input to the next of its values at each exchange.
+class Sequence : public solve::InputExchange {
+ public:
+  explicit Sequence(std::vector<double> values) : values_(std::move(values)) {}
+  double interval() const override { return 0.25; }
+  bool exchange(double, std::span<const double>, std::span<double> inputs) override {
+    inputs[0] = values_[std::min(count_++, values_.size() - 1)];
+    return true;
+  }
+
+ private:
+  std::vector<double> values_;
+  std::size_t count_ = 0;
+};
+
+}  // namespace
+
+TEST(Exchange, NewInputsSetTheModesOfTheRelationsTheyMoveBeforeTheRestart) {
+  // x' = f, f = u - x where u - x > 0, else 0: x follows u from below, u - x decaying as
+  // e^-t.  The exchange at 0.5 s moves u from above x to far below it: the relation's
+  // held mode (true) no longer holds.  The restart takes
+  // the mode from the relation before its consistent initialisation, so each exchange
+  // costs one (a contact slot of a manifold that falls idle at depth -1 m, held
+  // "touching", put 1e6 N into the start values).
+  SystemBuilder b;
+  const ExprId x = b.unknown("x", 0.0, true);
+  const ExprId f = b.unknown("f");
+  const ExprId u = b.input("u_m", 10.0);
+  b.eq(b.der(x), f);
+  b.eq(f, b.select(b.bin(dae::Op::Gt, b.sub(u, x), b.c(0.0)), b.sub(u, x), b.c(0.0)));
+  b.output("f_m", f);
+  dae::System sys = b.take();
+  dae::IpcSpec ipc;
+  ipc.sends.push_back({"x_m", sys.pool.var(0)});
+  ipc.receives = {0};
+  ipc.interval = 0.25;
+  sys.ipc = ipc;
+  const dae::CompiledDae model(dae::analyse(std::move(sys)));
+  solve::SolverOptions opt;
+  opt.t_end = 1.0;
+  opt.output_interval = 0.125;
+  opt.rtol = 1e-10;
+  opt.atol = 1e-12;
+  solve::Simulator sim(model, opt);
+  Sequence exchange({10.0, 10.5, -10.0, -10.5, -11.0});
+  sim.set_exchange(&exchange);
+  Recorder rec;
+  sim.add_observer(rec);
+  const solve::RunOutcome o = sim.run();
+  ASSERT_EQ(o.end, solve::RunEnd::Completed) << o.message;
+  ASSERT_EQ(rec.t.size(), 9u);
+  // The start, then one restart after each exchange that changed u before the end: at
+  // t0, 0.25, 0.5 and 0.75 s.
+  ASSERT_EQ(model.relations().size(), 1u);
+  EXPECT_EQ(sim.stats().restarts, 5);
+  for (std::size_t i = 0; i < rec.t.size(); ++i) {
+    const double t = rec.t[i];
+    const double gap_at_025 = 10.5 - 10.0 * (1 - std::exp(-0.25));
+    // A row at an exchange time shows the state before the exchange's inputs.
+    const double expected = t <= 0.25 ? 10.0 * std::exp(-t) : (t <= 0.5 ? gap_at_025 * std::exp(-(t - 0.25)) : 0.0);
+    // rtol 1e-10 on values ~10, through the restarts: measured at most 2.7e-9.
+    EXPECT_NEAR(rec.at(i, "f_m"), expected, 1e-8) << "t = " << t;
+  }
+}
