@@ -48,3 +48,4 @@ bondsim_defaults(test_serve_frames)
 gtest_discover_tests(test_serve_frames DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp")
 cosim_process_test(test_cosim_falling_box)
+cosim_process_test(test_cosim_tilting_deck)
