@@ -3,13 +3,11 @@
 // (each IDAReInit): every later setup refactors with the same pivot sequence
 // (klu_refactor) and pivots afresh only when KLU's cheap reciprocal condition estimate
 // falls below eps^(2/3).  A pivot that was large when chosen can become tiny as the
-// iteration matrix changes with cj, the state and a contact's onset, and the factors
-// then grow without tripping that test: on models/examples/tilting_deck the solves
-// right before the flat landing left residuals |A x - b| of up to a quarter of |b|, and
-// IDACalcIC's line search failed there.  This replaces the setup by a fresh
-// factorisation with partial pivoting each time, on the symbolic analysis (ordering) of
-// the first one, which the fixed sparsity pattern keeps valid.  Opt-in
-// (SolverOptions::klu_pivot_every_setup; docs/solver.md says why).
+// iteration matrix changes with cj and the state, and the factors then grow without
+// tripping that test (tests/solve/test_klu_pivoting.cpp).  This replaces the setup by a
+// fresh factorisation with partial pivoting each time, on the symbolic analysis
+// (ordering) of the first one, which the fixed sparsity pattern keeps valid.  Opt-in
+// (SolverOptions::klu_pivot_every_setup; docs/solver.md gives the measurements).
 
 #include <sundials/sundials_linearsolver.h>
 

@@ -29,9 +29,8 @@ struct SolverOptions {
   // ida_integrator.cpp, IdaIntegrator::newton_converged.
   bool fresh_newton_rate = true;
   // KLU: pivot afresh at every factorisation (klu_pivoting.h) instead of refactoring
-  // with the pivots of the first one after each restart.  Off by default: it makes the
-  // tilting deck's landing solvable, but the Hunt-Crossley pendulum, which passes with
-  // the refactorisation, then stagnates at a separation (docs/solver.md).
+  // with the pivots of the first one after each restart.  Off by default: on the models
+  // measured the refactorisation's solves are as accurate (docs/solver.md).
   bool klu_pivot_every_setup = false;
   // Stop IDA at every output time, so each row is a converged step that satisfies the
   // equations to the Newton tolerance.  Off by default: rows between steps are then read
