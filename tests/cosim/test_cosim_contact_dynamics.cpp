@@ -87,9 +87,8 @@ TEST(CosimContactDynamics, BouncesAsThePlaneModelOnTheSameRimPoint) {
   double worst = 0.0;
   for (std::size_t i = 0; i < r.contact.rows(); ++i)
     worst = std::max(worst, std::fabs(r.contact.columns[pc][i] - r.plane.columns[pp][i]));
-  // Measured: 1.24e-7 rad over the second (rtol 1e-10; the tracked point is re-anchored
-  // to the geometry's, from the joint angle, while the plane model's is integrated: their
-  // 4e-9 m difference at the first impact changes its impulse by a few 1e-6).
+  // Measured: 1.4e-8 rad over the second (rtol 1e-10; the tracked point is re-anchored
+  // to the geometry's, from the joint angle, while the plane model's is integrated).
   EXPECT_LT(worst, 1e-6);
   const auto ic = impacts(r.contact), ip = impacts(r.plane);
   EXPECT_EQ(ic.size(), 5u) << "every bounce of the second";
@@ -114,7 +113,7 @@ TEST(CosimContactDynamics, HuntCrossleyBouncesAsThePlaneModel) {
   double worst = 0.0;
   for (std::size_t i = 0; i < r.contact.rows(); ++i)
     worst = std::max(worst, std::fabs(r.contact.columns[pc][i] - r.plane.columns[pp][i]));
-  EXPECT_LT(worst, 1e-6);  // measured 4.4e-7 rad
+  EXPECT_LT(worst, 1e-6);  // measured 7.7e-9 rad
   EXPECT_EQ(impacts(r.contact).size(), 9u) << "the plane model's: measured 9 runs of contact rows";
   EXPECT_EQ(impacts(r.contact), impacts(r.plane));
   ASSERT_FALSE(r.contact_events.empty());
