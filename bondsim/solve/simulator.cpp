@@ -537,19 +537,27 @@ struct Simulator::Impl {
             changed = do_exchange(te, ybuf.data(), ypbuf.data());
             clock.exchange_done();
           }
-          if (te == to) {
-            emit_interpolated(te);
-            clock.output_done();
-          }
+          const bool row_here = te == to;
           t = te;
-          if (stop_requested()) break;
-          if (changed && !clock.outputs_done()) {
+          if (changed && (row_here || !clock.outputs_done())) {
+            // A row at this instant comes after the restart: the state, the new inputs and
+            // the modes they set are then one consistent point (interpolated state with
+            // new inputs and old modes showed forces no step ever saw).
             poly.eval_all(te, y(), yp());
             ida->add_counters(stats);
             restart(te, clock.next_output(), false, {});
+            if (row_here) {
+              emit(te, y(), yp());
+              clock.output_done();
+            }
             restarted = true;
             break;
           }
+          if (row_here) {
+            emit_interpolated(te);
+            clock.output_done();
+          }
+          if (stop_requested()) break;
         }
         if ((interrupted = stop_requested())) break;
         if (restarted || clock.outputs_done() || !root) continue;

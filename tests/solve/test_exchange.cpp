@@ -74,9 +74,14 @@ TEST(Exchange, InputsAreSetAtExchangeTimesAndHeldBetween) {
   };
   for (std::size_t i = 0; i < stairs.times.size(); ++i)
     EXPECT_NEAR(stairs.sent[i], exact(stairs.times[i]), 1e-10) << "t=" << stairs.times[i];
-  for (std::size_t i = 0; i < rec.t.size(); ++i)
+  for (std::size_t i = 0; i < rec.t.size(); ++i) {
     EXPECT_NEAR(rec.at(i, "x_m"), exact(rec.t[i]), 1e-10) << "t=" << rec.t[i];
-  EXPECT_EQ(sim.stats().restarts, 5);  // the start, then once per changed input before t_end
+    // A row at an exchange shows the input that exchange set, with the state it restarts from.
+    EXPECT_EQ(rec.at(i, "u_mps"), std::floor(rec.t[i] / 0.25 + 1e-9)) << "t=" << rec.t[i];
+  }
+  // The start, then once per exchange that changed the input, the one at t_end included
+  // (its row is taken after the restart).
+  EXPECT_EQ(sim.stats().restarts, 6);
 }
 
 namespace {
@@ -166,15 +171,16 @@ TEST(Exchange, NewInputsSetTheModesOfTheRelationsTheyMoveBeforeTheRestart) {
   const solve::RunOutcome o = sim.run();
   ASSERT_EQ(o.end, solve::RunEnd::Completed) << o.message;
   ASSERT_EQ(rec.t.size(), 9u);
-  // The start, then one restart after each exchange that changed u before the end: at
-  // t0, 0.25, 0.5 and 0.75 s.
+  // The start, then one restart after each exchange that changed u: at t0, 0.25, 0.5,
+  // 0.75 and 1 s.
   ASSERT_EQ(model.relations().size(), 1u);
-  EXPECT_EQ(sim.stats().restarts, 5);
+  EXPECT_EQ(sim.stats().restarts, 6);
   for (std::size_t i = 0; i < rec.t.size(); ++i) {
     const double t = rec.t[i];
     const double gap_at_025 = 10.5 - 10.0 * (1 - std::exp(-0.25));
-    // A row at an exchange time shows the state before the exchange's inputs.
-    const double expected = t <= 0.25 ? 10.0 * std::exp(-t) : (t <= 0.5 ? gap_at_025 * std::exp(-(t - 0.25)) : 0.0);
+    // A row at an exchange time shows the point the integration restarts from: the
+    // state, the exchange's input and the mode it sets (f jumps there).
+    const double expected = t < 0.25 ? 10.0 * std::exp(-t) : (t < 0.5 ? gap_at_025 * std::exp(-(t - 0.25)) : 0.0);
     // rtol 1e-10 on values ~10, through the restarts: measured at most 2.7e-9.
     EXPECT_NEAR(rec.at(i, "f_m"), expected, 1e-8) << "t = " << t;
   }
