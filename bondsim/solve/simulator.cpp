@@ -496,16 +496,22 @@ struct Simulator::Impl {
           throw RunFailure{nonfinite_text() + "IDA failed at t = " + fmt(tret) + " s: " +
                            ida->last_error() + largest_errors()};
         check_progress(tret);
-        ida->load_polynomial(poly);
         measure_drift(tret);
         const bool root = flag == IDA_ROOT_RETURN;
         const double limit = flag == IDA_TSTOP_RETURN ? t_stop : tret;
-        // Rows and exchanges inside the step, in time order.
+        // Rows and exchanges inside the step, in time order.  The step's polynomial is
+        // read from IDA only for a step that holds one: with rows every 10 ms and steps
+        // of 2 ms, reading it after every step was 7% of a 6-DOF arm's run.
         bool restarted = false;
+        bool poly_loaded = false;
         for (;;) {
           const double to = clock.next_output(), tx = clock.next_exchange();
           const double te = std::min(to, tx);
           if (!OutputClock::inside_step(te, limit, root)) break;
+          if (!poly_loaded) {
+            ida->load_polynomial(poly);
+            poly_loaded = true;
+          }
           bool changed = false;
           if (te == tx) {
             if (has_holds())
@@ -564,12 +570,14 @@ struct Simulator::Impl {
 
 // Stepwise use (Simulator::start, advance_to): the state at the caller's time `now_t`
 // (now_y, now_yp), and where IDA is (ida_t, the end of its last step, whose interpolant
-// is `poly` while has_poly holds).
+// is `poly` while has_poly holds; read from IDA only once a time inside it is wanted,
+// poly_loaded).
 struct Simulator::Stepping {
   double now_t = 0.0, ida_t = 0.0;
   std::vector<double> now_y, now_yp;
   bool started = false;
   bool has_poly = false;
+  bool poly_loaded = false;
   bool ends_at_root = false;  // the last step ended at a root not yet handled
   bool restart_pending = false;
   int events_here = 0;
@@ -636,10 +644,10 @@ void Simulator::advance_to(double t) {
       double tret = tout;
       const int flag = m.ida->step(tout, tret, m.held());
       if (flag < 0) throw RunFailure{"IDA failed at t = " + fmt(tret) + " s: " + m.ida->last_error()};
-      m.ida->load_polynomial(m.poly);
       m.measure_drift(tret);
       s.ida_t = tret;
       s.has_poly = true;
+      s.poly_loaded = false;
       s.ends_at_root = flag == IDA_ROOT_RETURN;
       if (flag == IDA_TSTOP_RETURN && !(tret >= t) && !OutputClock::inside_step(t, tret, false))
         throw RunFailure{"found time " + fmt(t) + " s, expected at most the stop time " + fmt(tret) + " s"};
@@ -647,8 +655,11 @@ void Simulator::advance_to(double t) {
   } catch (const RunFailure& f) {
     throw std::runtime_error(f.message);
   }
-  if (s.has_poly)
+  if (s.has_poly) {
+    if (!s.poly_loaded) m.ida->load_polynomial(m.poly);
+    s.poly_loaded = true;
     m.poly.eval_all(t, s.now_y.data(), s.now_yp.data());
+  }
   else {
     std::copy(m.y(), m.y() + m.model.size(), s.now_y.begin());
     std::copy(m.yp(), m.yp() + m.model.size(), s.now_yp.begin());
