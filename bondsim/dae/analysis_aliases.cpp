@@ -15,7 +15,7 @@ std::string model_text(const System& sys, const ExprPool& pool, ExprId e) {
     if (op == Op::Der) return "der(" + sys.vars[i].name + ")";
     if (op == Op::Input) return i < sys.inputs.size() ? sys.inputs[i].name : "?";
     return "?";
-  });
+  }, kMaxText + 1);
   if (s.size() > kMaxText) s = s.substr(0, kMaxText) + " ...";
   return s;
 }

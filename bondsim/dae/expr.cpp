@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <string_view>
 
 #include "bondsim/dae/table.h"
 
@@ -233,33 +234,74 @@ double evaluate(const ExprPool& pool, ExprId id, double t, const double* y, cons
 }
 
 std::string ExprPool::to_string(ExprId id, const LeafNamer& leaf_name) const {
+  return to_string(id, leaf_name, std::string::npos);
+}
+
+std::string ExprPool::to_string(ExprId id, const LeafNamer& leaf_name, std::size_t limit) const {
+  std::string out;
+  append_text(id, leaf_name, limit, out);
+  return out;
+}
+
+void ExprPool::append_text(ExprId id, const LeafNamer& leaf_name, std::size_t limit, std::string& out) const {
+  // Once the text has `limit` characters nothing more is written, so what there is stays
+  // the start of the whole text.
+  auto put = [&](std::string_view piece) {
+    if (out.size() < limit) out += piece;
+  };
+  auto sub = [&](ExprId e) {
+    if (out.size() < limit) append_text(e, leaf_name, limit, out);
+  };
   const Node& n = node(id);
   switch (n.op) {
     case Op::Const: {  // the shortest text that reads back to the same double
       char buf[32];
       const auto r = std::to_chars(buf, buf + sizeof buf, n.value);
-      return std::string(buf, r.ptr);
+      put(std::string_view(buf, static_cast<std::size_t>(r.ptr - buf)));
+      return;
     }
-    case Op::Time: return "t";
-    case Op::Var: case Op::Der: case Op::Input: return leaf_name(n.op, n.a);
-    case Op::Neg: return "-(" + to_string(n.a, leaf_name) + ")";
+    case Op::Time: put("t"); return;
+    case Op::Var: case Op::Der: case Op::Input: put(leaf_name(n.op, n.a)); return;
+    case Op::Neg:
+      put("-(");
+      sub(n.a);
+      put(")");
+      return;
     case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Pow:
     case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge:
-      return "(" + to_string(n.a, leaf_name) + " " + op_name(n.op) + " " +
-             to_string(n.b, leaf_name) + ")";
     case Op::And: case Op::Or:
-      return "(" + to_string(n.a, leaf_name) + " " + op_name(n.op) + " " +
-             to_string(n.b, leaf_name) + ")";
+      put("(");
+      sub(n.a);
+      put(" ");
+      put(op_name(n.op));
+      put(" ");
+      sub(n.b);
+      put(")");
+      return;
     case Op::Select:
-      return "if(" + to_string(n.a, leaf_name) + ", " + to_string(n.b, leaf_name) + ", " +
-             to_string(n.c, leaf_name) + ")";
+      put("if(");
+      sub(n.a);
+      put(", ");
+      sub(n.b);
+      put(", ");
+      sub(n.c);
+      put(")");
+      return;
     case Op::Table:  // the order-th derivative as primes: table(...)''(x)
-      return table_data(n.b).name() + std::string(n.c, '\'') + "(" + to_string(n.a, leaf_name) + ")";
+      put(table_data(n.b).name() + std::string(n.c, '\'') + "(");
+      sub(n.a);
+      put(")");
+      return;
     default: break;
   }
-  std::string s = std::string(op_name(n.op)) + "(" + to_string(n.a, leaf_name);
-  if (arity(n.op) > 1) s += ", " + to_string(n.b, leaf_name);
-  return s + ")";
+  put(op_name(n.op));
+  put("(");
+  sub(n.a);
+  if (arity(n.op) > 1) {
+    put(", ");
+    sub(n.b);
+  }
+  put(")");
 }
 
 }  // namespace bondsim::dae

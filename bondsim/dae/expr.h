@@ -99,8 +99,13 @@ class ExprPool {
   // names a Var, Der or Input leaf from its operator and index.
   using LeafNamer = std::function<std::string(Op, std::uint32_t)>;
   std::string to_string(ExprId id, const LeafNamer& leaf_name) const;
+  // The first `limit` characters (or more: the text stops growing once it has them) of
+  // the same text.  A DAG written out as a tree can be exponentially long (a joint-space
+  // arm's six equations printed to gigabytes), and a message shows only its start.
+  std::string to_string(ExprId id, const LeafNamer& leaf_name, std::size_t limit) const;
 
  private:
+  void append_text(ExprId id, const LeafNamer& leaf_name, std::size_t limit, std::string& out) const;
   struct NodeHash {
     std::size_t operator()(const Node& n) const;
   };

@@ -11,6 +11,7 @@ add_executable(test_dae
   test_structure.cpp
   test_pantelides.cpp
   test_analysis.cpp
+  test_expr_text.cpp
 )
 target_link_libraries(test_dae PRIVATE bondsim_dae GTest::gtest_main)
 bondsim_defaults(test_dae)
