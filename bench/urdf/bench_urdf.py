@@ -1,7 +1,9 @@
 """The URDF benchmark (bench/urdf/run.sh): bondsim on an imported 6-DOF arm against
 Pinocchio + scipy on the same motion in the same run, and the import time of a 7-DOF arm
-with meshes.  Medians of --reps runs; wall time (time.perf_counter) and, for bondsim,
-the child's CPU time (resource.getrusage)."""
+with meshes.  Beside the imported model (the multibody library's bodies and joints),
+bondsim also runs the same arm in joint space (joint_space_model.py: 12 unknowns), to
+show what the formulation costs.  Medians of --reps runs; wall time (time.perf_counter)
+and, for bondsim, the child's CPU time (resource.getrusage)."""
 import argparse
 import json
 import resource
@@ -19,6 +21,7 @@ from scipy.integrate import solve_ivp
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tests" / "urdf"))
 from check_import import read_csv  # noqa: E402
+from joint_space_model import model_text as joint_space_text  # noqa: E402
 
 ERD = Path(sysconfig.get_paths()["purelib"]) / "cmeel.prefix" / "share" / "example-robot-data"
 POSE = [0.3, -1.0, 1.2, -0.5, 0.8, 0.2]  # rad, a bent UR5
@@ -65,6 +68,11 @@ def main():
     damping = np.array([j["damping"] for j in joints])
     n = len(joints)
     calls = [0]
+    # The same arm in joint space, its joints numbered as the import numbers them.
+    assert [pm.names[k + 1] for k in range(n)] == [j["name"] for j in joints], "joint order differs"
+    js_model = work / "ur5_joint_space.bgm"
+    js_model.write_text(joint_space_text(pm, "ur5"))
+    js_sets = sets + [f"--set=damping{k + 1}={d}" for k, d in enumerate(damping)]
 
     def f(_t, x):
         calls[0] += 1
@@ -85,6 +93,13 @@ def main():
         cpu = statistics.median(r[1] for r in runs)
         steps = next((l.strip() for l in runs[0][2].splitlines() if l.strip().startswith("steps")), "")
         rows = read_csv(out)
+        js_cmd = [a.bondsim, "run", js_model, "--t-end", T_END, "--output-interval", OUTPUT,
+                  "--rtol", rtol, "--atol", atol, "--out", work / "ur5_joint_space.csv", "--stats"] + js_sets
+        js_runs = [timed(js_cmd) for _ in range(a.reps)]
+        js_wall = statistics.median(r[0] for r in js_runs)
+        js_cpu = statistics.median(r[1] for r in js_runs)
+        js_steps = next((l.strip() for l in js_runs[0][2].splitlines() if l.strip().startswith("steps")), "")
+        js_rows = read_csv(work / "ur5_joint_space.csv")
         # Pinocchio + scipy on the same motion: ABA with the URDF's damping, DOP853.
         ref_walls = []
         for _ in range(a.reps):
@@ -95,8 +110,9 @@ def main():
             ref_walls.append(time.perf_counter() - start)
         assert sol.success, sol.message
         first = max(np.abs(rows[f"q{k + 1}_rad"][:101] - sol.y[k][:101]).max() for k in range(n))
+        js_first = max(np.abs(js_rows[f"q{k + 1}_rad"][:101] - sol.y[k][:101]).max() for k in range(n))
         results.append((rtol, atol, wall, cpu, steps, statistics.median(ref_walls), calls[0], first,
-                        np.abs(sol.y[n:]).max()))
+                        np.abs(sol.y[n:]).max(), (js_wall, js_cpu, js_steps, js_first)))
 
     # 3. The import of a 7-DOF arm with meshes.
     xarm = ERD / "robots/xarm_description/urdf/xarm7.urdf"
@@ -111,10 +127,14 @@ def main():
           "Pinocchio ABA + scipy DOP853 wall s | its real-time factor | bondsim / Pinocchio wall | "
           "max q difference, first 1 s |")
     print("|---|---|---|---|---|---|---|---|")
-    for rtol, atol, wall, cpu, steps, ref_wall, calls, first, speed in results:
+    for rtol, atol, wall, cpu, steps, ref_wall, calls, first, speed, js in results:
         print(f"| {rtol:g}, {atol:g} | {wall:.3f} | {cpu:.3f} | {T_END / wall:.0f} ({T_END / cpu:.0f}) | "
               f"{ref_wall:.3f} ({calls} ABA calls) | {T_END / ref_wall:.0f} | {wall / ref_wall:.2f} | {first:.1e} rad |")
         print(f"|   bondsim {steps} | | | | | | | joint rates up to {speed:.0f} rad/s |")
+        js_wall, js_cpu, js_steps, js_first = js
+        print(f"|   joint space: | {js_wall:.3f} | {js_cpu:.3f} | {T_END / js_wall:.0f} ({T_END / js_cpu:.0f}) | | | "
+              f"{js_wall / ref_wall:.2f} | {js_first:.1e} rad |")
+        print(f"|   joint space {js_steps} | | | | | | | |")
     print(f"\n## import of xarm7 (7 joints, {parts} STL parts), median of {a.reps}")
     print(f"wall {statistics.median(r[0] for r in imports):.3f} s, CPU {statistics.median(r[1] for r in imports):.3f} s")
 
