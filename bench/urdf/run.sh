@@ -3,7 +3,8 @@
 # bench_urdf.py with build/python (.ci/install-python makes it):
 #   - the UR5 (6-DOF, example-robot-data) imported, 10 s passive under gravity with its
 #     damping from a bent pose: the whole `bondsim run` (wall and CPU), next to Pinocchio's
-#     ABA integrated by scipy (DOP853) at the same tolerances on the same motion;
+#     ABA integrated by scipy (DOP853) at the same tolerances on the same motion, and
+#     bondsim on the same arm in joint space (joint_space_model.py, 12 unknowns);
 #   - the import of a 7-DOF arm with meshes (xarm7, 8 STL parts).
 # Medians of REPS runs.   bench/urdf/run.sh [--reps N]
 set -euo pipefail
