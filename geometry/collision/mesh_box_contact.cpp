@@ -1,8 +1,10 @@
 #include "geometry/collision/mesh_box_contact.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace bondsim::geometry {
 
@@ -78,6 +80,66 @@ bool triangle_in_box(const std::array<Vector3d, 3>& v, const Vector3d& half, boo
   return count > 0;
 }
 
+// triangle_in_box for a triangle whose least overlap is known to be along a face normal
+// of the box (see face_wins below): the six face overlaps alone, compared in the same
+// order with the same arithmetic (along a unit axis the projections and the box's reach
+// are exact), so the same result.
+bool triangle_in_box_by_faces(const std::array<Vector3d, 3>& v, const Vector3d& half, bool triangle_is_a,
+                              ContactPoint& out) {
+  double least = std::numeric_limits<double>::infinity();
+  int axis = 0;
+  double direction = 1;
+  for (int i = 0; i < 3; ++i) {
+    const double hi = std::max({v[0][i], v[1][i], v[2][i]}), lo = std::min({v[0][i], v[1][i], v[2][i]});
+    for (const double sign : {1.0, -1.0}) {
+      const double f = (sign > 0) == triangle_is_a ? hi + half[i] : half[i] - lo;
+      if (!(f > 0)) return false;
+      if (f < least) {
+        least = f;
+        axis = i;
+        direction = sign;
+      }
+    }
+  }
+  // The support points along m = direction * e_axis, as triangle_in_box picks them.
+  const Vector3d m = direction * Vector3d::Unit(axis);
+  auto triangle_support = [&](double d) {
+    const double q0 = d * v[0][axis], q1 = d * v[1][axis], q2 = d * v[2][axis];
+    return q0 >= q1 && q0 >= q2 ? v[0] : (q1 >= q2 ? v[1] : v[2]);
+  };
+  out.distance = -least;
+  out.normal = m;
+  if (!triangle_is_a) {  // a face normal of side A (the box): B's point moved by the depth
+    out.on_b = triangle_support(-direction);
+    out.on_a = out.on_b + least * m;
+  } else {
+    out.on_a = triangle_support(direction);
+    out.on_b = out.on_a - least * m;
+  }
+  return true;
+}
+
+// Whether every triangle within a node (its oriented box within centre ± reach in the
+// box's frame) has its least overlap with the box along a face normal of the box, so
+// that triangle_in_box_by_faces gives its contact.  Along any unit n the overlap of a
+// triangle and the box is at least |n_j| overlap_j + (sum_{i != j} |n_i|) g, for any
+// axis j, with g the least depth in the box of its vertices along the other axes
+// (half_i - |v_i|): the box's reach along n is sum_i half_i |n_i|, and a vertex's
+// projection splits the same way.  With g at least the least face overlap (at most the
+// node's bound min_k (half_k + reach_k - |centre_k|)), n's overlap is at least the least
+// face overlap, equal only along a face normal itself, which is tested first and kept
+// on a tie.  `margin` covers the rounding of the node's box.
+bool face_wins(const Vector3d& centre, const Vector3d& reach, const Vector3d& half, double margin) {
+  const Vector3d lateral = half - centre.cwiseAbs() - reach;  // the least depths along each axis
+  const double depth = (half + reach - centre.cwiseAbs()).minCoeff();
+  int j = 0;
+  lateral.minCoeff(&j);
+  double g = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i)
+    if (i != j) g = std::min(g, lateral[i]);
+  return g >= depth + margin;
+}
+
 }  // namespace
 
 std::vector<ContactPoint> mesh_box_contacts(const fcl::BVHModel<fcl::OBBRSSd>& mesh,
@@ -88,38 +150,51 @@ std::vector<ContactPoint> mesh_box_contacts(const fcl::BVHModel<fcl::OBBRSSd>& m
   if (mesh.getNumBVs() == 0) return out;
   const Eigen::Isometry3d mesh_in_box = box_pose.inverse() * mesh_pose;
   const Vector3d half = 0.5 * box_size;
+  // 1e-9 of the scene's size: far above the rounding of a node's box in the box's frame.
+  const fcl::OBBd& root = mesh.getBV(0).bv.obb;
+  const double margin = 1e-9 * (box_pose.translation().norm() + half.norm() + mesh_pose.translation().norm() +
+                                (mesh_in_box * root.To).norm() + root.extent.norm());
   // Each node's oriented box, seen in the box's frame as its centre and its reach along
   // the box's axes (the half extents of its bounding box there): apart from the box along
   // an axis, nothing below it can meet the box; inside the box along all three, every
   // triangle below does, and the nodes below need no test.  (A node that is apart only
-  // along another axis is walked down: its triangles' own test rejects them.)
+  // along another axis is walked down: its triangles' own test rejects them.)  Below a
+  // node where a face of the box wins (face_wins), the triangles take the six face
+  // overlaps only.
   struct Entry {
     int id;
     bool inside;
+    bool by_faces;
   };
-  std::vector<Entry> stack{{0, false}};
+  thread_local std::vector<Entry> stack;
+  stack.assign(1, {0, false, false});
   while (!stack.empty()) {
     const Entry entry = stack.back();
     stack.pop_back();
     const auto& node = mesh.getBV(entry.id);
     bool inside = entry.inside;
-    if (!inside) {
+    bool by_faces = entry.by_faces;
+    if (!inside || !by_faces) {
       const fcl::OBBd& obb = node.bv.obb;
       const Vector3d centre = mesh_in_box * obb.To;
       const Vector3d reach = (mesh_in_box.linear() * obb.axis).cwiseAbs() * obb.extent;
-      if (((centre.cwiseAbs() - reach).array() > half.array()).any()) continue;
-      inside = ((centre.cwiseAbs() + reach).array() <= half.array()).all();
+      if (!inside) {
+        if (((centre.cwiseAbs() - reach).array() > half.array()).any()) continue;
+        inside = ((centre.cwiseAbs() + reach).array() <= half.array()).all();
+      }
+      by_faces = face_wins(centre, reach, half, margin);
     }
     if (!node.isLeaf()) {
-      stack.push_back({node.leftChild(), inside});
-      stack.push_back({node.rightChild(), inside});
+      stack.push_back({node.leftChild(), inside, by_faces});
+      stack.push_back({node.rightChild(), inside, by_faces});
       continue;
     }
     const fcl::Triangle& t = mesh.tri_indices[node.primitiveId()];
     const std::array<Vector3d, 3> v{mesh_in_box * mesh.vertices[t[0]], mesh_in_box * mesh.vertices[t[1]],
                                     mesh_in_box * mesh.vertices[t[2]]};
     ContactPoint p;
-    if (!triangle_in_box(v, half, mesh_is_a, p)) continue;
+    if (!(by_faces ? triangle_in_box_by_faces(v, half, mesh_is_a, p) : triangle_in_box(v, half, mesh_is_a, p)))
+      continue;
     p.on_a = box_pose * p.on_a;
     p.on_b = box_pose * p.on_b;
     p.normal = box_pose.linear() * p.normal;

@@ -143,6 +143,66 @@ TEST(MeshBoxContact, EachTriangleAsConvexContactGivesIt) {
   }
 }
 
+namespace {
+
+// Every contact of the prism mesh placed at `at` in the box of `size` at `box_at`
+// against convex_contact on each triangle as a convex polyhedron (as above), within
+// 1e-9 mm, both sides; returns the number of contacts.
+int expect_each_triangle_as_convex_contact(const bg::TriangleSoup& soup, const Isometry3d& at, const Vector3d& size,
+                                           const Isometry3d& box_at) {
+  bg::CollisionShape mesh_shape;
+  mesh_shape.geometry = bg::MeshShape{std::make_shared<const bg::TriangleSoup>(soup)};
+  mesh_shape.source = "prism";
+  const bg::FclShape mesh = bg::make_fcl_shape(mesh_shape);
+  const auto& bvh = dynamic_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(*mesh.geometry);
+  int count = 0;
+  for (const bool mesh_is_a : {true, false}) {
+    const auto contacts = bg::mesh_box_contacts(bvh, at, size, box_at, mesh_is_a);
+    int expected = 0;
+    for (const auto& t : soup.triangles) {
+      bg::ConvexShape tri;
+      for (const auto i : t) tri.vertices.push_back(at * soup.positions[i]);
+      tri.faces = {{0, 1, 2}, {2, 1, 0}};
+      const bg::ShapeGeometry tg = tri, box = bg::BoxShape{size};
+      const auto p = mesh_is_a ? bg::convex_contact(tg, Isometry3d::Identity(), box, box_at)
+                               : bg::convex_contact(box, box_at, tg, Isometry3d::Identity());
+      if (!(p.distance < 0)) continue;
+      ++expected;
+      bool found = false;
+      for (const auto& c : contacts)
+        found = found || (std::abs(c.distance - p.distance) < 1e-9 && (c.normal - p.normal).norm() < 1e-9 &&
+                          (c.on_a - c.on_b - (p.on_a - p.on_b)).norm() < 1e-9);
+      EXPECT_TRUE(found) << "triangle depth " << -p.distance;
+    }
+    EXPECT_EQ(static_cast<int>(contacts.size()), expected);
+    count += expected;
+  }
+  return count;
+}
+
+}  // namespace
+
+TEST(MeshBoxContact, EachTriangleAsConvexContactDeepAndInASmallBox) {
+  // Where the box's face normals decide every triangle's depth (a mesh inside the box
+  // well away from its sides) the contacts take the face overlaps only; elsewhere all 13
+  // axes.  Both against convex_contact per triangle: the prism 14 mm into a 20 mm slab
+  // (past its middle, so either face may be the nearer way out), and piercing a turned
+  // 12 x 10 x 9 box smaller than itself (the box's edges and corners inside triangles).
+  const bg::TriangleSoup soup = bt::prism_mesh(16, 8, 20);
+  Isometry3d at = Isometry3d::Identity();
+  at.linear() = Eigen::AngleAxisd(0.6, Vector3d(1, 2, 0.5).normalized()).toRotationMatrix();
+  double lowest = 1e300;
+  for (const auto& p : soup.positions) lowest = std::min(lowest, (at * p).z());
+  at.translation().z() = -lowest - 14;
+  Isometry3d slab = Isometry3d::Identity();
+  slab.translation() = Vector3d(0, 0, -10);
+  EXPECT_GT(expect_each_triangle_as_convex_contact(soup, at, Vector3d(1000, 1000, 20), slab), 0);
+  Isometry3d small = Isometry3d::Identity();
+  small.linear() = Eigen::AngleAxisd(0.9, Vector3d(-1, 0.4, 2).normalized()).toRotationMatrix();
+  small.translation() = at * Vector3d(1, -2, 9);
+  EXPECT_GT(expect_each_triangle_as_convex_contact(soup, at, Vector3d(12, 10, 9), small), 0);
+}
+
 TEST(MeshBoxContact, DistanceProvenByAFace) {
   // The prism mesh turned and raised so that its lowest vertex is `gap` above the
   // ground: the distance is the gap, from that vertex straight down (hand geometry),
