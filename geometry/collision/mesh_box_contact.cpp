@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -84,8 +85,10 @@ bool triangle_in_box(const std::array<Vector3d, 3>& v, const Vector3d& half, boo
 // of the box (see face_wins below): the six face overlaps alone, compared in the same
 // order with the same arithmetic (along a unit axis the projections and the box's reach
 // are exact), so the same result.
+// `face` is set to which face's normal and which vertex give the contact (the same
+// vertex moved to the same face gives the same point), as 6 * vertex + 2 * axis + side.
 bool triangle_in_box_by_faces(const std::array<Vector3d, 3>& v, const Vector3d& half, bool triangle_is_a,
-                              ContactPoint& out) {
+                              ContactPoint& out, int& face) {
   double least = std::numeric_limits<double>::infinity();
   int axis = 0;
   double direction = 1;
@@ -105,17 +108,21 @@ bool triangle_in_box_by_faces(const std::array<Vector3d, 3>& v, const Vector3d& 
   const Vector3d m = direction * Vector3d::Unit(axis);
   auto triangle_support = [&](double d) {
     const double q0 = d * v[0][axis], q1 = d * v[1][axis], q2 = d * v[2][axis];
-    return q0 >= q1 && q0 >= q2 ? v[0] : (q1 >= q2 ? v[1] : v[2]);
+    return q0 >= q1 && q0 >= q2 ? 0 : (q1 >= q2 ? 1 : 2);
   };
   out.distance = -least;
   out.normal = m;
+  int vertex = 0;
   if (!triangle_is_a) {  // a face normal of side A (the box): B's point moved by the depth
-    out.on_b = triangle_support(-direction);
+    vertex = triangle_support(-direction);
+    out.on_b = v[static_cast<std::size_t>(vertex)];
     out.on_a = out.on_b + least * m;
   } else {
-    out.on_a = triangle_support(direction);
+    vertex = triangle_support(direction);
+    out.on_a = v[static_cast<std::size_t>(vertex)];
     out.on_b = out.on_a - least * m;
   }
+  face = 6 * vertex + 2 * axis + (direction > 0 ? 1 : 0);
   return true;
 }
 
@@ -145,9 +152,8 @@ bool face_wins(const Vector3d& centre, const Vector3d& reach, const Vector3d& ha
 std::vector<ContactPoint> mesh_box_contacts(const fcl::BVHModel<fcl::OBBRSSd>& mesh,
                                             const Eigen::Isometry3d& mesh_pose,
                                             const Eigen::Vector3d& box_size,
-                                            const Eigen::Isometry3d& box_pose, bool mesh_is_a) {
-  std::vector<ContactPoint> out;
-  if (mesh.getNumBVs() == 0) return out;
+                                            const Eigen::Isometry3d& box_pose, bool mesh_is_a, bool distinct) {
+  if (mesh.getNumBVs() == 0) return {};
   const Eigen::Isometry3d mesh_in_box = box_pose.inverse() * mesh_pose;
   const Vector3d half = 0.5 * box_size;
   // 1e-9 of the scene's size: far above the rounding of a node's box in the box's frame.
@@ -168,6 +174,29 @@ std::vector<ContactPoint> mesh_box_contacts(const fcl::BVHModel<fcl::OBBRSSd>& m
   };
   thread_local std::vector<Entry> stack;
   stack.assign(1, {0, false, false});
+  // Each vertex in the box's frame once per call (a vertex is shared by about six
+  // triangles): `vertex_call[i]` says which call `in_box[i]` is of.
+  thread_local std::vector<Vector3d> in_box;
+  thread_local std::vector<std::uint64_t> vertex_call;
+  thread_local std::uint64_t call = 0;
+  ++call;
+  const auto num_vertices = static_cast<std::size_t>(mesh.num_vertices);
+  // Which vertex has been given moved to which face in this call (distinct).
+  thread_local std::vector<std::uint64_t> given_call;
+  if (vertex_call.size() < num_vertices) {
+    vertex_call.resize(num_vertices, 0);
+    in_box.resize(num_vertices);
+    given_call.resize(6 * num_vertices, 0);
+  }
+  auto vertex = [&](std::size_t i) -> const Vector3d& {
+    if (vertex_call[i] != call) {
+      vertex_call[i] = call;
+      in_box[i] = mesh_in_box * mesh.vertices[i];
+    }
+    return in_box[i];
+  };
+  thread_local std::vector<ContactPoint> found;
+  found.clear();
   while (!stack.empty()) {
     const Entry entry = stack.back();
     stack.pop_back();
@@ -184,23 +213,35 @@ std::vector<ContactPoint> mesh_box_contacts(const fcl::BVHModel<fcl::OBBRSSd>& m
       }
       by_faces = face_wins(centre, reach, half, margin);
     }
-    if (!node.isLeaf()) {
-      stack.push_back({node.leftChild(), inside, by_faces});
-      stack.push_back({node.rightChild(), inside, by_faces});
+    // The node's links read directly (FCL's accessors are out-of-line calls): a leaf's
+    // first_child is -(its triangle + 1), an inner node's children first_child and the next.
+    if (node.first_child >= 0) {
+      stack.push_back({node.first_child, inside, by_faces});
+      stack.push_back({node.first_child + 1, inside, by_faces});
       continue;
     }
-    const fcl::Triangle& t = mesh.tri_indices[node.primitiveId()];
-    const std::array<Vector3d, 3> v{mesh_in_box * mesh.vertices[t[0]], mesh_in_box * mesh.vertices[t[1]],
-                                    mesh_in_box * mesh.vertices[t[2]]};
+    const fcl::Triangle& t = mesh.tri_indices[-(node.first_child + 1)];
+    const std::array<std::size_t, 3> ids{t[0], t[1], t[2]};
+    const std::array<Vector3d, 3> v{vertex(ids[0]), vertex(ids[1]), vertex(ids[2])};
     ContactPoint p;
-    if (!(by_faces ? triangle_in_box_by_faces(v, half, mesh_is_a, p) : triangle_in_box(v, half, mesh_is_a, p)))
+    if (by_faces) {
+      int face = 0;
+      if (!triangle_in_box_by_faces(v, half, mesh_is_a, p, face)) continue;
+      if (distinct) {
+        // The triangle's vertex `face / 6` moved to its face: given once.
+        const std::size_t key = 6 * ids[static_cast<std::size_t>(face / 6)] + static_cast<std::size_t>(face % 6);
+        if (given_call[key] == call) continue;
+        given_call[key] = call;
+      }
+    } else if (!triangle_in_box(v, half, mesh_is_a, p)) {
       continue;
+    }
     p.on_a = box_pose * p.on_a;
     p.on_b = box_pose * p.on_b;
     p.normal = box_pose.linear() * p.normal;
-    out.push_back(p);
+    found.push_back(p);
   }
-  return out;
+  return {found.begin(), found.end()};
 }
 
 bool mesh_box_distance_by_face(const fcl::BVHModel<fcl::OBBRSSd>& mesh, const Eigen::Isometry3d& mesh_pose,

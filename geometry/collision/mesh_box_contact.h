@@ -27,10 +27,16 @@ namespace bondsim::geometry {
 // `mesh_pose` and `box_pose` place the mesh's and the centred box's own frames in a
 // common frame, which the result is in; `box_size` holds the full edge lengths.  With
 // `mesh_is_a` the mesh is side A (normals from the mesh towards the box), else side B.
+// With `distinct`, a contact equal to one already given is left out: where a face of the
+// box decides, a triangle's point is its deepest vertex moved to that face, the same for
+// the (about six) triangles around a vertex.  Equal points change neither the least
+// distance nor the manifold (manifold.h: of equal points the first is taken), so the
+// contact query asks for this.
 std::vector<ContactPoint> mesh_box_contacts(const fcl::BVHModel<fcl::OBBRSSd>& mesh,
                                             const Eigen::Isometry3d& mesh_pose,
                                             const Eigen::Vector3d& box_size,
-                                            const Eigen::Isometry3d& box_pose, bool mesh_is_a);
+                                            const Eigen::Isometry3d& box_pose, bool mesh_is_a,
+                                            bool distinct = false);
 
 // The distance of a mesh apart from a box, when a face of the box proves it: the plane
 // of that face bounds the box, so the mesh's least height above the plane (reached at a

@@ -104,7 +104,7 @@ ShapePairResult query_shapes(const FclShape& a, const Eigen::Isometry3d& pose_a,
     const auto* box = std::get_if<BoxShape>(&other.exact);
     const auto* bvh = dynamic_cast<const fcl::BVHModel<fcl::OBBRSSd>*>(mesh.geometry.get());
     if (box && bvh) {
-      r.contacts = mesh_box_contacts(*bvh, a.is_mesh ? ta : tb, box->size, a.is_mesh ? tb : ta, a.is_mesh);
+      r.contacts = mesh_box_contacts(*bvh, a.is_mesh ? ta : tb, box->size, a.is_mesh ? tb : ta, a.is_mesh, true);
       if (!r.contacts.empty()) {
         r.distance = r.contacts.front().distance;
         for (const auto& c : r.contacts) r.distance = std::min(r.distance, c.distance);
