@@ -197,25 +197,33 @@ std::vector<ContactPoint> mesh_box_contacts(const fcl::BVHModel<fcl::OBBRSSd>& m
   };
   thread_local std::vector<ContactPoint> found;
   found.clear();
+  // A leaf's oriented box holds its triangle (to rounding): the triangle's own bounding
+  // box stands in for it, and the oriented box is tested as above only where the
+  // triangle comes within the margin of being apart.
+  auto apart = [&](const fcl::OBBd& obb) {
+    const Vector3d centre = mesh_in_box * obb.To;
+    const Vector3d reach = (mesh_in_box.linear() * obb.axis).cwiseAbs() * obb.extent;
+    return ((centre.cwiseAbs() - reach).array() > half.array()).any();
+  };
   while (!stack.empty()) {
     const Entry entry = stack.back();
     stack.pop_back();
     const auto& node = mesh.getBV(entry.id);
-    bool inside = entry.inside;
-    bool by_faces = entry.by_faces;
-    if (!inside || !by_faces) {
-      const fcl::OBBd& obb = node.bv.obb;
-      const Vector3d centre = mesh_in_box * obb.To;
-      const Vector3d reach = (mesh_in_box.linear() * obb.axis).cwiseAbs() * obb.extent;
-      if (!inside) {
-        if (((centre.cwiseAbs() - reach).array() > half.array()).any()) continue;
-        inside = ((centre.cwiseAbs() + reach).array() <= half.array()).all();
-      }
-      by_faces = face_wins(centre, reach, half, margin);
-    }
     // The node's links read directly (FCL's accessors are out-of-line calls): a leaf's
     // first_child is -(its triangle + 1), an inner node's children first_child and the next.
     if (node.first_child >= 0) {
+      bool inside = entry.inside;
+      bool by_faces = entry.by_faces;
+      if (!inside || !by_faces) {
+        const fcl::OBBd& obb = node.bv.obb;
+        const Vector3d centre = mesh_in_box * obb.To;
+        const Vector3d reach = (mesh_in_box.linear() * obb.axis).cwiseAbs() * obb.extent;
+        if (!inside) {
+          if (((centre.cwiseAbs() - reach).array() > half.array()).any()) continue;
+          inside = ((centre.cwiseAbs() + reach).array() <= half.array()).all();
+        }
+        by_faces = face_wins(centre, reach, half, margin);
+      }
       stack.push_back({node.first_child, inside, by_faces});
       stack.push_back({node.first_child + 1, inside, by_faces});
       continue;
@@ -223,6 +231,13 @@ std::vector<ContactPoint> mesh_box_contacts(const fcl::BVHModel<fcl::OBBRSSd>& m
     const fcl::Triangle& t = mesh.tri_indices[-(node.first_child + 1)];
     const std::array<std::size_t, 3> ids{t[0], t[1], t[2]};
     const std::array<Vector3d, 3> v{vertex(ids[0]), vertex(ids[1]), vertex(ids[2])};
+    const Vector3d lo = v[0].cwiseMin(v[1]).cwiseMin(v[2]), hi = v[0].cwiseMax(v[1]).cwiseMax(v[2]);
+    const Vector3d centre = 0.5 * (lo + hi), reach = 0.5 * (hi - lo);
+    if (!entry.inside) {
+      if (((centre.cwiseAbs() - reach).array() > half.array() + margin).any()) continue;
+      if (((centre.cwiseAbs() - reach).array() > half.array() - margin).any() && apart(node.bv.obb)) continue;
+    }
+    const bool by_faces = entry.by_faces || face_wins(centre, reach, half, margin);
     ContactPoint p;
     if (by_faces) {
       int face = 0;
