@@ -171,16 +171,23 @@ int main(int argc, char** argv) {
     std::printf("  skipped: %s not found\n", shared.c_str());
     return 0;
   }
-  for (const char* link : {"base_link", "link_1", "link_2", "link_3", "link_4", "link_5", "link_6"}) {
-    if (!selected(link)) continue;
+  // A link in mm, and its bounding box.
+  auto read_link = [&](const char* link, Vector3d& lo, Vector3d& hi) {
     const fs::path file = fs::path(shared) / (std::string(link) + ".stl");
     auto soup = std::make_shared<bg::TriangleSoup>(bg::read_mesh(file));
-    Vector3d lo = Vector3d::Constant(1e300), hi = Vector3d::Constant(-1e300);
+    lo = Vector3d::Constant(1e300);
+    hi = Vector3d::Constant(-1e300);
     for (auto& p : soup->positions) {
       p *= 1000.0;  // metres -> mm
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }
+    return soup;
+  };
+  for (const char* link : {"base_link", "link_1", "link_2", "link_3", "link_4", "link_5", "link_6"}) {
+    if (!selected(link)) continue;
+    Vector3d lo, hi;
+    auto soup = read_link(link, lo, hi);
     const std::size_t triangles = soup->triangles.size();
     const auto mesh = shape(bg::MeshShape{soup});
     // Two sweeps of the link turning as it descends: lowered by its bounding box's
@@ -205,5 +212,30 @@ int main(int argc, char** argv) {
     run_case({name + depth, mesh, ground, deep}, rounds, std::max(1, reps / 4));
     run_case({name + ", lowest point 30..-2 mm", mesh, ground, surface}, rounds, std::max(1, reps / 4));
   }
+
+  // The other mesh pairs go through FCL's own mesh queries (pair_query.h): link_6 (the
+  // flange, 1260 triangles) lowered by its bounding box's lowest point from 30 mm above
+  // the top (z = 0) of a sphere r 500, a cylinder r 50 l 100 and a cone r 50 l 100 (axis
+  // z, apex up), and of link_5 (1096 triangles, its top there), to 20 mm below it,
+  // turning as above.
+  std::printf("IRB 1600 link_6 against other shapes (FCL's mesh queries; target <= 50 us per pair)\n");
+  const char* flange = "link_6";
+  Vector3d lo6, hi6, lo5, hi5;
+  const auto link6 = shape(bg::MeshShape{read_link(flange, lo6, hi6)});
+  const Vector3d centre6(-0.5 * (lo6.x() + hi6.x()), -0.5 * (lo6.y() + hi6.y()), -lo6.z());
+  auto soup5 = read_link("link_5", lo5, hi5);
+  const auto link5 = shape(bg::MeshShape{soup5}, pose(Vector3d(-0.5 * (lo5.x() + hi5.x()), -0.5 * (lo5.y() + hi5.y()), -hi5.z()),
+                                                     0, Vector3d::UnitZ()));
+  const std::vector<Case> others{
+      {"link_6 - sphere r500", link6, shape(bg::SphereShape{500}, pose(Vector3d(0, 0, -500), 0, Vector3d::UnitZ())),
+       sweep(30, -20, centre6)},
+      {"link_6 - cylinder r50 l100", link6,
+       shape(bg::CylinderShape{50, 100}, pose(Vector3d(0, 0, -50), 0, Vector3d::UnitZ())), sweep(30, -20, centre6)},
+      {"link_6 - cone r50 l100", link6, shape(bg::ConeShape{50, 100}, pose(Vector3d(0, 0, -50), 0, Vector3d::UnitZ())),
+       sweep(30, -20, centre6)},
+      {"link_6 - link_5 (mesh - mesh)", link6, link5, sweep(30, -20, centre6)},
+  };
+  for (const auto& c : others)
+    if (selected(c.name)) run_case(c, rounds, std::max(1, reps / 4));
   return 0;
 }
