@@ -135,7 +135,10 @@ bool triangle_in_box_by_faces(const std::array<Vector3d, 3>& v, const Vector3d& 
 // projection splits the same way.  With g at least the least face overlap (at most the
 // node's bound min_k (half_k + reach_k - |centre_k|)), n's overlap is at least the least
 // face overlap, equal only along a face normal itself, which is tested first and kept
-// on a tie.  `margin` covers the rounding of the node's box.
+// on a tie.  `margin` covers the rounding of the node's box.  (To rounding only: a
+// triangle's normal or edge cross lying within about 1e-14 of a face normal, not on it,
+// could still come out lower in the 13-axis test and take a corner of the box as its
+// witness there; none did in the 23k-query comparison of bench/contact's poses.)
 bool face_wins(const Vector3d& centre, const Vector3d& reach, const Vector3d& half, double margin) {
   const Vector3d lateral = half - centre.cwiseAbs() - reach;  // the least depths along each axis
   const double depth = (half + reach - centre.cwiseAbs()).minCoeff();
