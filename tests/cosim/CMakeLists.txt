@@ -48,3 +48,5 @@ bondsim_defaults(test_serve_frames)
 gtest_discover_tests(test_serve_frames DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp")
 cosim_process_test(test_cosim_falling_box)
+# The IRB 1600 pushing a box (models/abb_irb1600_push.bgm), its first 0.5 s.
+cosim_process_test(test_cosim_showcase)
