@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The showcase (the IRB 1600 pushing a box, models/abb_irb1600_push.bgm) as whole
 # processes, medians of REPS rounds interleaved (a change in the machine's load hits
-# every row).  0.8 s of simulated time, rows every 1 ms.
+# every row).  0.8 s of simulated time, the model's rows (every 0.977 ms).
 #   bench/contact/showcase.sh [BUILD_DIR] [--reps N]   (BUILD_DIR default build/release)
 # Rows:
 #   dynamics alone        bondsim run models/abb_irb1600_push --without-contacts: the same
@@ -45,7 +45,7 @@ for ((r = 1; r <= reps; r++)); do
     --frames "$work/frames" --fps 100 --visual-option=--azimuth=15 --visual-option=--elevation=35 \
     --visual-option=--distance=3400 --visual-option=--target=350,950,150
 done
-[ "$(wc -l <"$work/cosim.csv")" -eq 802 ] || { echo "bench: the co-simulation is not 801 rows" >&2; exit 1; }
+[ "$(tail -n 1 "$work/cosim.csv" | cut -d, -f1)" = "0.8" ] || { echo "bench: the co-simulation did not reach 0.8 s" >&2; exit 1; }
 [ "$(ls "$work/frames" | wc -l)" -eq 80 ] || { echo "bench: the main job's run did not leave 80 frames" >&2; exit 1; }
 
 median() { printf '%s\n' $1 | sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }

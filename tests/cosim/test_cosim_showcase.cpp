@@ -1,7 +1,7 @@
 // The showcase, end to end with the real programs: models/abb_irb1600_push.bgm (the
 // IRB 1600 on Eq. 3 sweeping its forearm through a free box on a table) co-simulated
 // with `bondsim-visual serve` of scripts/abb_irb1600_push.scn, over its first 0.5 s
-// (the forearm reaches the box at 0.15 s and pushes it until 0.5 s).  Each check
+// (the forearm strikes the box at 0.154 s and pushes it again from 0.31 s to 0.40 s).  Each check
 // against a computation of its own from the CSV columns: the box's momentum against
 // the integral of the contact forces plus gravity, its energy against the work of the
 // forearm and of the table, friction's power, and that the forearm did push it.
@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,55 +24,20 @@ const std::string kScript = ct::project_path("scripts/abb_irb1600_push.scn");
 constexpr double kBoxMass = 2.0;  // kg, the model's m_box
 constexpr double kGravity = 9.81;
 
-// One run for all the tests: 0.5 s of the showcase, the model's rows (every 0.977 ms).
-class CosimShowcase : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    dir_ = std::make_unique<ct::TempDir>();
-    // Fresh KLU pivots at every setup, as .ci/main-job runs it (docs/contact.md, "Limits
-    // in the solver").
-    auto p = ct::start_bondsim(*dir_, "showcase",
-                               {"run", kModel, "--with-visual", kScript, "--t-end", "0.5", "--klu-pivots", "every",
-                                "--out", *dir_ / "push.csv"});
-    exit_code_ = p->exit_code();
-    err_ = p->err();
-    if (exit_code_ == 0) table_ = std::make_unique<bondsim::plot::CsvTable>(bondsim::plot::read_csv(*dir_ / "push.csv"));
-  }
-  static void TearDownTestSuite() {
-    table_.reset();
-    dir_.reset();
-  }
-  void SetUp() override {
-    ASSERT_EQ(exit_code_, 0) << err_;
-    // 512 rows on the grid and the last at t_end.
-    ASSERT_EQ(table_->rows(), 513u);
-    ASSERT_EQ(col("t_s").back(), 0.5);
-  }
-  static const std::vector<double>& col(const std::string& name) { return table_->columns[ct::column(*table_, name)]; }
+using bondsim::plot::CsvTable;
 
-  static std::unique_ptr<ct::TempDir> dir_;
-  static std::unique_ptr<bondsim::plot::CsvTable> table_;
-  static int exit_code_;
-  static std::string err_;
-};
-
-std::unique_ptr<ct::TempDir> CosimShowcase::dir_;
-std::unique_ptr<bondsim::plot::CsvTable> CosimShowcase::table_;
-int CosimShowcase::exit_code_ = -1;
-std::string CosimShowcase::err_;
-
-}  // namespace
+const std::vector<double>& col(const CsvTable& t, const std::string& name) { return t.columns[ct::column(t, name)]; }
 
 // The forearm reaches the box only after sweeping towards it, then pushes it along the
 // table: the box slides and turns, stays on the table and never meets the floor.
-TEST_F(CosimShowcase, TheForearmPushesTheBoxAcrossTheTable) {
-  const auto& t = col("t_s");
-  const auto& push = col("push_normal_N");
-  const auto& floor = col("floor_normal_N");
-  const auto& x = col("box_x_mm");
-  const auto& y = col("box_y_mm");
-  const auto& z = col("box_z_mm");
-  const auto& yaw = col("box_yaw_rad");
+void the_forearm_pushes_the_box_across_the_table(const CsvTable& table) {
+  const auto& t = col(table, "t_s");
+  const auto& push = col(table, "push_normal_N");
+  const auto& floor = col(table, "floor_normal_N");
+  const auto& x = col(table, "box_x_mm");
+  const auto& y = col(table, "box_y_mm");
+  const auto& z = col(table, "box_z_mm");
+  const auto& yaw = col(table, "box_yaw_rad");
   std::size_t first = t.size();
   for (std::size_t i = 0; i < t.size(); ++i)
     if (push[i] > 0.0) {
@@ -107,12 +71,12 @@ TEST_F(CosimShowcase, TheForearmPushesTheBoxAcrossTheTable) {
 // (impulse_*_Ns, a state of its own, from the contact components' force signals) plus
 // m g t.  A sign or a routing error between a contact component and the box (the
 // BodyManifoldContact's side B, the junctions at the box's centre) shows here.
-TEST_F(CosimShowcase, MomentumIsTheImpulseOfTheContactsAndGravity) {
-  const auto& t = col("t_s");
+void momentum_is_the_impulse_of_the_contacts_and_gravity(const CsvTable& table) {
+  const auto& t = col(table, "t_s");
   double worst = 0.0, largest = 0.0;
   for (const char* axis : {"x", "y", "z"}) {
-    const auto& v = col(std::string("box_v") + axis + "_mps");
-    const auto& impulse = col(std::string("impulse_") + axis + "_Ns");
+    const auto& v = col(table, std::string("box_v") + axis + "_mps");
+    const auto& impulse = col(table, std::string("impulse_") + axis + "_Ns");
     const double g = std::string(axis) == "z" ? -kGravity : 0.0;
     for (std::size_t i = 0; i < t.size(); ++i) {
       const double change = kBoxMass * (v[i] - v[0]);
@@ -131,11 +95,11 @@ TEST_F(CosimShowcase, MomentumIsTheImpulseOfTheContactsAndGravity) {
 // integrals of each force's power at the box's points).  The table and the floor never
 // give the box energy: their work is at most what their springs held at the start
 // (the box rests on four sunk corners), less what they hold now.
-TEST_F(CosimShowcase, TheTableNeverGivesTheBoxEnergy) {
-  const auto& energy = col("box_energy_J");
-  const auto& push_work = col("push_work_J");
-  const auto& ground_work = col("ground_work_J");
-  const auto& elastic = col("ground_elastic_J");
+void the_table_never_gives_the_box_energy(const CsvTable& table) {
+  const auto& energy = col(table, "box_energy_J");
+  const auto& push_work = col(table, "push_work_J");
+  const auto& ground_work = col(table, "ground_work_J");
+  const auto& elastic = col(table, "ground_elastic_J");
   double balance = 0.0, created = -1.0;
   for (std::size_t i = 0; i < energy.size(); ++i) {
     balance = std::max(balance, std::fabs(energy[i] - energy[0] - push_work[i] - ground_work[i]));
@@ -159,18 +123,52 @@ TEST_F(CosimShowcase, TheTableNeverGivesTheBoxEnergy) {
 // point would pull until the next exchange and fail this (docs/contact.md, the
 // showcase); the model's rows are never at an exchange instant, where a row mixes the
 // answer's points with the modes from before the restart.
-TEST_F(CosimShowcase, FrictionOpposesSlip) {
-  const auto& power = col("friction_power_W");
-  const auto& push = col("push_normal_N");
-  const auto& table = col("table_normal_N");
+void friction_opposes_slip(const CsvTable& table) {
+  const auto& power = col(table, "friction_power_W");
+  const auto& push = col(table, "push_normal_N");
+  const auto& table_normal = col(table, "table_normal_N");
   std::size_t pushing = 0;
   for (std::size_t i = 0; i < power.size(); ++i) {
     EXPECT_LE(power[i], 0.0) << "row " << i;
     EXPECT_GE(push[i], 0.0) << "row " << i;
-    EXPECT_GE(table[i], 0.0) << "row " << i;
+    EXPECT_GE(table_normal[i], 0.0) << "row " << i;
     if (push[i] > 0.0) ++pushing;
   }
   std::printf("showcase: the forearm pushes on %zu of %zu rows\n", pushing, power.size());
   // Not vacuous: measured 68 rows with the forearm pushing (in two bouts).
   EXPECT_GE(pushing, 30u);
+}
+
+}  // namespace
+
+// One run of 0.5 s (a single process, so the four checks share it), the model's rows
+// (every 0.977 ms).
+TEST(CosimShowcase, PushesTheBoxWithMomentumEnergyAndFrictionConsistent) {
+  ct::TempDir d;
+  // Fresh KLU pivots at every setup, as .ci/main-job runs it (docs/contact.md, "Limits
+  // in the solver").
+  auto p = ct::start_bondsim(d, "showcase",
+                             {"run", kModel, "--with-visual", kScript, "--t-end", "0.5", "--klu-pivots", "every",
+                              "--out", d / "push.csv"});
+  ASSERT_EQ(p->exit_code(), 0) << p->err();
+  const CsvTable table = bondsim::plot::read_csv(d / "push.csv");
+  // 512 rows on the grid and the last at t_end.
+  ASSERT_EQ(table.rows(), 513u);
+  ASSERT_EQ(col(table, "t_s").back(), 0.5);
+  {
+    SCOPED_TRACE("the forearm pushes the box across the table");
+    the_forearm_pushes_the_box_across_the_table(table);
+  }
+  {
+    SCOPED_TRACE("momentum is the impulse of the contacts and gravity");
+    momentum_is_the_impulse_of_the_contacts_and_gravity(table);
+  }
+  {
+    SCOPED_TRACE("the table never gives the box energy");
+    the_table_never_gives_the_box_energy(table);
+  }
+  {
+    SCOPED_TRACE("friction opposes slip");
+    friction_opposes_slip(table);
+  }
 }
