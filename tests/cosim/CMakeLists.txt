@@ -49,3 +49,5 @@ gtest_discover_tests(test_serve_frames DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp")
 cosim_process_test(test_cosim_falling_box)
 cosim_process_test(test_cosim_tilting_deck)
+# The IRB 1600 pushing a box (models/abb_irb1600_push.bgm), its first 0.5 s.
+cosim_process_test(test_cosim_showcase)
