@@ -3,7 +3,10 @@
 // 1 ms), with IDA's statistics; medians over repetitions, in one process, next to a
 // baseline measured the same way in the same run (a planar pendulum DAE, 25 s).  The
 // outputs are evaluated at every output time as in a real run but not written (the
-// CLI's CSV cost is measured by run.sh).
+// CLI's CSV cost is measured by run.sh).  The IRB 1600 runs twice more, with the
+// projection after every step off and on (SolverOptions::project_steps, `--projection`),
+// those repetitions interleaved, and their ratio is printed: what keeping the joints'
+// position level and the orientations on their invariants costs.
 //
 //   bondsim-multibody-bench [--reps N] [--root DIR]
 #include <CLI/CLI.hpp>
@@ -60,14 +63,15 @@ struct Result {
   std::string message;
 };
 
-Result bench(const std::string& name, const std::string& path, int reps) {
-  Result r;
-  r.name = name;
+// One model in several solver settings (`variants`: a name and whether to project after
+// every step), the repetitions interleaved so that a change in the machine's load
+// touches every variant alike.
+std::vector<Result> bench(const std::string& path, const std::vector<std::pair<std::string, bool>>& variants,
+                          int reps) {
   const auto l0 = Clock::now();
   const auto loaded = bondsim::graph::load_model(path, {});
   const bondsim::dae::CompiledDae model(bondsim::dae::analyse(loaded.system));
-  r.load_s = std::chrono::duration<double>(Clock::now() - l0).count();
-  r.unknowns = model.size();
+  const double load_s = std::chrono::duration<double>(Clock::now() - l0).count();
   const auto& d = model.dae().defaults;
   bondsim::solve::SolverOptions opt;
   opt.t_end = d.t_end.value_or(1.0);
@@ -75,30 +79,47 @@ Result bench(const std::string& name, const std::string& path, int reps) {
   opt.rtol = d.rtol.value_or(1e-6);
   opt.atol = d.atol.value_or(1e-8);
   if (d.max_step) opt.max_step = d.max_step;
-  r.t_end = opt.t_end;
-  std::vector<double> times, cpu;
-  for (int k = 0; k < reps; ++k) {
-    bondsim::solve::Simulator sim(model, opt);
-    CountingSink sink;
-    sim.add_observer(sink);
-    const auto t0 = Clock::now();
-    const double c0 = cpu_seconds();
-    const auto outcome = sim.run();
-    times.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
-    cpu.push_back(cpu_seconds() - c0);
-    if (outcome.end != bondsim::solve::RunEnd::Completed) {
-      r.ok = false;
-      r.message = outcome.message;
-      break;
-    }
-    r.stats = sim.stats();
-    std::fprintf(stderr, "\r%s: repetition %d/%d", name.c_str(), k + 1, reps);
+  std::vector<Result> results(variants.size());
+  std::vector<std::vector<double>> times(variants.size()), cpu(variants.size());
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    results[v].name = variants[v].first;
+    results[v].load_s = load_s;
+    results[v].unknowns = model.size();
+    results[v].t_end = opt.t_end;
   }
+  for (int k = 0; k < reps; ++k)
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      Result& r = results[v];
+      if (!r.ok) continue;
+      bondsim::solve::SolverOptions o = opt;
+      o.project_steps = variants[v].second;
+      bondsim::solve::Simulator sim(model, o);
+      CountingSink sink;
+      sim.add_observer(sink);
+      const auto t0 = Clock::now();
+      const double c0 = cpu_seconds();
+      const auto outcome = sim.run();
+      times[v].push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+      cpu[v].push_back(cpu_seconds() - c0);
+      if (outcome.end != bondsim::solve::RunEnd::Completed) {
+        r.ok = false;
+        r.message = outcome.message;
+        continue;
+      }
+      r.stats = sim.stats();
+      std::fprintf(stderr, "\r%s: repetition %d/%d", r.name.c_str(), k + 1, reps);
+    }
   std::fprintf(stderr, "\n");
-  r.median_s = median(times);
-  r.median_cpu_s = median(cpu);
-  r.min_s = *std::min_element(times.begin(), times.end());
-  return r;
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    results[v].median_s = median(times[v]);
+    results[v].median_cpu_s = median(cpu[v]);
+    results[v].min_s = *std::min_element(times[v].begin(), times[v].end());
+  }
+  return results;
+}
+
+Result bench(const std::string& name, const std::string& path, int reps) {
+  return bench(path, {{name, true}}, reps).front();
 }
 
 }  // namespace
@@ -116,6 +137,9 @@ int main(int argc, char** argv) {
   results.push_back(bench("planar pendulum DAE (baseline)", root + "/bench/multibody/planar_pendulum.bgm", reps));
   results.push_back(bench("IRB 1600", root + "/models/abb_irb1600.bgm", reps));
   results.push_back(bench("impact pendulum", root + "/models/impact_pendulum.bgm", reps));
+  const std::vector<Result> projection = bench(
+      root + "/models/abb_irb1600.bgm", {{"IRB 1600, --projection off", false}, {"IRB 1600, --projection on", true}}, reps);
+  results.insert(results.end(), projection.begin(), projection.end());
   const double baseline = results[0].median_s;
 
   std::printf("| model | unknowns | t_end s | median wall s | min s | median CPU s | real-time factor | / baseline |"
@@ -132,6 +156,10 @@ int main(int argc, char** argv) {
                 r.median_s / baseline, r.load_s, r.stats.steps, r.stats.residual_evals, r.stats.jacobian_evals,
                 r.stats.linear_setups, r.stats.nonlinear_iters, r.stats.error_test_fails, r.stats.events);
   }
+  if (projection[0].ok && projection[1].ok)
+    std::printf("\nIRB 1600 projection on / off: %.3f (median wall), %.3f (median CPU); constraint drift %.3g / %.3g\n",
+                projection[1].median_s / projection[0].median_s, projection[1].median_cpu_s / projection[0].median_cpu_s,
+                projection[1].stats.constraint_drift, projection[0].stats.constraint_drift);
   std::printf("\nmedian of %d repetitions each (real-time factor = t_end / median wall), outputs evaluated at every\n"
               "output time but not written; / baseline = median wall over the planar pendulum's\n", reps);
   return 0;

@@ -58,7 +58,7 @@ int check_command(const ModelArgs& a) {
   o << "equations:\n";
   for (const auto& e : d.equations) o << "  " << e.origin << loc(e.where) << ": 0 = " << d.text(e.residual) << "\n";
   if (!d.constraints.empty()) {
-    o << "constraints (enforced at initialisation and restarts, drift measured):\n";
+    o << "constraints (enforced at initialisation, restarts and after every step):\n";
     for (const auto& e : d.constraints)
       o << "  " << e.origin << loc(e.where) << ": 0 = " << d.text(e.residual) << "\n";
   }

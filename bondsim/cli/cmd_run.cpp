@@ -34,6 +34,7 @@ struct RunArgs {
   std::string error_test = "states";
   std::string newton_rate = "step";
   std::string klu_pivots = "first";
+  std::string projection = "on";
   bool stop_at_outputs = false;
   long max_steps = solve::SolverOptions{}.max_steps;
   CosimArgs cosim;
@@ -53,6 +54,7 @@ int run_command(const RunArgs& a) {
   opt.suppress_algebraic = a.error_test == "states";
   opt.fresh_newton_rate = a.newton_rate == "step";
   opt.klu_pivot_every_setup = a.klu_pivots == "every";
+  opt.project_steps = a.projection == "on";
   opt.stop_at_outputs = a.stop_at_outputs;
   opt.max_steps = a.max_steps;
 
@@ -125,6 +127,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
                   "KLU: pivot at the first factorisation after a restart and refactor with those "
                   "pivots (first), or pivot afresh at every factorisation (every)")
       ->check(CLI::IsMember({"first", "every"}));
+  sub->add_option("--projection", a->projection,
+                  "after every step, put the states back onto the constraints and invariants (on), "
+                  "or only at the start and restarts (off)")
+      ->check(CLI::IsMember({"on", "off"}));
   sub->add_flag("--stop-at-outputs", a->stop_at_outputs,
                "end an IDA step at every row, so rows satisfy the equations to the Newton "
                "tolerance (default: rows between steps are interpolated)");

@@ -36,6 +36,7 @@ struct DaeUnknown {
   bool start_fixed = false;
   SourceLoc where;
   SourceLoc start_where;   // Variable::start_where
+  bool held = false;       // an invariant's `given`: the projection does not move it
 };
 
 struct DaeEquation {
@@ -63,7 +64,8 @@ struct IndexOneDae {
   ExprPool pool;
   std::vector<DaeUnknown> unknowns;
   std::vector<DaeEquation> equations;    // as many as unknowns
-  std::vector<DaeEquation> constraints;  // lower forms of differentiated equations
+  std::vector<DaeEquation> constraints;  // lower forms of differentiated equations,
+                                         // then the invariants
   std::vector<Output> outputs;           // values over slot leaves
   std::vector<Input> inputs;
   std::vector<Hold> holds;               // values over slot leaves

@@ -1,7 +1,8 @@
 // Stage 4 of the analysis: the first-order form IDA integrates.  Every derivative order
 // below the highest of an unknown becomes a slot of its own, linked by derivative-chain
 // equations; of an equation differentiated k times the k-th derivative is integrated and
-// the lower forms are kept as constraints; outputs and IPC sends are rewritten over slots.
+// the lower forms are kept as constraints, as are the model's invariants; outputs and
+// IPC sends are rewritten over slots.
 #include <algorithm>
 #include <stdexcept>
 
@@ -173,6 +174,32 @@ void map_outputs(const System& sys, const ExplicitStage& ex, const IndexReductio
   for (const Equation& e : sys.initial_equations)
     out.initial_equations.push_back({to_slots(e.residual, e.where, "an initial equation"), e.origin, e.where});
   out.steady_start = sys.steady_start;
+  // Invariants join the constraints: the projection moves the states onto them, so each
+  // must be a relation among states (an algebraic unknown left in it would be held where
+  // it is while the states move, and its equation would then no longer hold).
+  for (const Equation& e : sys.invariants) {
+    DaeEquation d;
+    d.residual = to_slots(e.residual, e.where, "an invariant");
+    d.origin = e.origin;
+    d.where = e.where;
+    std::vector<ExprId> ls;
+    leaves.collect(d.residual, [](Op op) { return op == Op::Var; }, ls);
+    for (ExprId l : ls)
+      if (!out.unknowns[pool.node(l).a].differential)
+        throw SourceError(e.where, "found " + out.unknowns[pool.node(l).a].name +
+                                       " in an invariant, which the equations determine from the states, "
+                                       "expected an invariant among states only (unknowns whose der() is integrated)");
+    out.constraints.push_back(d);
+  }
+  for (const System::HeldState& h : sys.held_states) {
+    ExprId e = to_slots(pool.var(h.var), h.where, "a given state");
+    if (pool.node(e).op == Op::Neg) e = pool.node(e).a;  // an alias x = -y holds y
+    const Node n = pool.node(e);
+    if (n.op != Op::Var || !out.unknowns[n.a].differential)
+      throw SourceError(h.where, "found " + sys.vars[h.var].name + " after 'given', which is not a state of the "
+                                     "system, expected a state (an unknown whose der() is integrated)");
+    out.unknowns[n.a].held = true;
+  }
 }
 
 }  // namespace bondsim::dae::analysis

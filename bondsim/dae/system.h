@@ -128,6 +128,16 @@ struct System {
   // of the states it reads.  steady_start: every state's derivative is 0 at the start.
   std::vector<Equation> initial_equations;
   std::optional<SourceLoc> steady_start;
+  // Relations among the states that the equations keep along every motion (a joint's
+  // position level, a rotation matrix's orthonormality) but that the integration lets
+  // drift: `invariant`.  Not integrated; the solver projects the states onto them.
+  std::vector<Equation> invariants;
+  // The unknowns an invariant's `given` names: the projection does not move them.
+  struct HeldState {
+    std::uint32_t var = 0;
+    SourceLoc where;
+  };
+  std::vector<HeldState> held_states;
   std::vector<Annotation> annotations;
   std::optional<IpcSpec> ipc;
   RunDefaults defaults;

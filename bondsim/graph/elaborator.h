@@ -226,6 +226,7 @@ class Elaborator {
   void declare_discrete(Instance& inst, const Stmt& s);
   void when_block(Instance& inst, const Stmt& s);
   void initial_statement(Instance& inst, const Stmt& s);
+  void invariant_statement(Instance& inst, const Stmt& s);
 
  public:
   // equations.cpp (public for the element-equation helpers)

@@ -231,6 +231,7 @@ void Elaborator::statement_equations(Instance& inst) {
       case StmtKind::When: when_block(inst, s); break;
       case StmtKind::InitialEquation:
       case StmtKind::Steady: initial_statement(inst, s); break;
+      case StmtKind::Invariant: invariant_statement(inst, s); break;
       default: break;
     }
   }

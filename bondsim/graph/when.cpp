@@ -1,6 +1,8 @@
 // Event actions: `discrete NAME = START;` declares piecewise-constant unknowns that only
 // `when` actions change (inputs of the System, like held values), and
-// `when CONDITION { reinit(x, v); d = v; }` becomes a dae::When.
+// `when CONDITION { reinit(x, v); d = v; }` becomes a dae::When.  Also the other
+// statements that are equations but not integrated ones: `initial equation` (the start
+// only) and `invariant` (kept by the solver's projection).
 #include <cmath>
 
 #include "bondsim/graph/elaborator.h"
@@ -127,6 +129,26 @@ void Elaborator::initial_statement(Instance& inst, const Stmt& s) {
   // add_equation appends to the model's equations: move them to the initial ones.
   for (std::size_t i = first; i < sys_.eqs.size(); ++i) sys_.initial_equations.push_back(sys_.eqs[i]);
   sys_.eqs.resize(first);
+}
+
+void Elaborator::invariant_statement(Instance& inst, const Stmt& s) {
+  const Value lhs = eval(*s.lhs, inst);
+  const Value rhs = eval(*s.value, inst);
+  const std::size_t first = sys_.eqs.size();
+  add_equation(lhs, rhs, (inst.path.empty() ? inst.type : inst.path) + ": invariant", s.loc);
+  // add_equation appends to the model's equations: move them to the invariants.
+  for (std::size_t i = first; i < sys_.eqs.size(); ++i) sys_.invariants.push_back(sys_.eqs[i]);
+  sys_.eqs.resize(first);
+  for (const lang::Arg& a : s.args) {
+    const Value v = eval(*a.value, inst);
+    for (std::size_t k = 0; !v.is_string && k < v.e.size(); ++k)
+      if (sys_.pool.node(v.e[k]).op != dae::Op::Var)
+        throw SourceError(a.loc, "found " + shape_text(v) + " that is not an unknown after 'given', expected "
+                                     "the states the projection onto the invariant is not to move");
+    if (v.is_string)
+      throw SourceError(a.loc, "found a string after 'given', expected the states the projection is not to move");
+    for (ExprId e : v.e) sys_.held_states.push_back({sys_.pool.node(e).a, a.loc});
+  }
 }
 
 }  // namespace bondsim::graph::detail

@@ -90,6 +90,8 @@ enum class StmtKind {
   Assign,     // name = value;                    (in a when) a discrete variable set
   InitialEquation,  // initial equation lhs = value;  holds at the start only
   Steady,           // initial steady;                every state's derivative 0 at the start
+  Invariant,        // invariant lhs = value [given a, ...];  holds along the motion; kept by
+                    //   projection, which does not move the given states (args)
   For,              // for name in lhs:value { body }  bonds and equations, once per value
 };
 

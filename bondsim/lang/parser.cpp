@@ -37,9 +37,10 @@ std::string BondEnd::text() const {
 
 namespace {
 
-constexpr std::array<std::string_view, 20> kStatementWords = {
+constexpr std::array<std::string_view, 21> kStatementWords = {
     "parameter", "port", "input", "signal", "hold", "variable", "state", "equation", "output",
-    "bond", "annotate", "ipc", "run", "import", "component", "model", "discrete", "when", "initial", "for"};
+    "bond", "annotate", "ipc", "run", "import", "component", "model", "discrete", "when", "initial", "for",
+    "invariant"};
 
 class Parser {
  public:
@@ -168,6 +169,7 @@ class Parser {
     if (w == "when") return when();
     if (w == "initial") return initial();
     if (w == "for") return for_loop();
+    if (w == "invariant") return invariant();
     if (w == "import" || w == "component" || w == "model")
       fail(t, "a statement; '" + w + "' is only allowed at the top level of a file");
     return instance();
@@ -353,6 +355,26 @@ class Parser {
     s.lhs = expr();
     expect(Tok::Assign, "'=' between the two sides of the equation");
     s.value = expr();
+    semicolon();
+    return s;
+  }
+
+  // invariant LHS = RHS [given X, Y ...];  (the model's equations keep it; the solver
+  // projects the states onto it, moving every state but the given ones)
+  Stmt invariant() {
+    Stmt s = begin(StmtKind::Invariant);
+    s.lhs = expr();
+    expect(Tok::Assign, "'=' between the two sides of the invariant");
+    s.value = expr();
+    if (is_word("given")) {
+      next();
+      do {
+        Arg a;
+        a.loc = peek().loc;
+        a.value = expr();
+        s.args.push_back(std::move(a));
+      } while (accept(Tok::Comma));
+    }
     semicolon();
     return s;
   }

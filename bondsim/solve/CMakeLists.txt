@@ -2,6 +2,7 @@
 add_library(bondsim_solve
   stats.cpp
   projection.cpp
+  step_projection.cpp
   step_polynomial.cpp
   serial_kernels.cpp
   klu_pivoting.cpp

@@ -2,6 +2,7 @@
 #include "bondsim/solve/klu_pivoting.h"
 #include "bondsim/solve/serial_kernels.h"
 
+#include <ida/ida_impl.h>  // IDAMemRec: the step history (history_state)
 #include <ida/ida_ls.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunlinsol/sunlinsol_klu.h>
@@ -196,6 +197,23 @@ void IdaIntegrator::load_polynomial(StepPolynomial& p) {
     const double* d = N_VGetArrayPointer(dky_.get());
     for (std::size_t i = 0; i < n; ++i) p.at(i, k) = d[i] / factorial;
   }
+}
+
+// IDA has no projection hook (CVODE's CVodeSetProjFn has no IDA counterpart in 6.x):
+// the history is reached through the private header the library installs.  phi[0] is
+// the solution at tn; the higher phi[j] (scaled divided differences) are untouched, so
+// a correction shifts the step's polynomial and leaves its derivatives as they were.
+static_assert(SUNDIALS_VERSION_MAJOR == 6, "history_state reads IDA 6's IDAMemRec");
+
+double* IdaIntegrator::history_state() {
+  return N_VGetArrayPointer(static_cast<IDAMem>(mem_.get())->ida_phi[0]);
+}
+
+double IdaIntegrator::current_time() const { return static_cast<IDAMem>(mem_.get())->ida_tn; }
+
+void IdaIntegrator::reload(double tret) {
+  check(IDAGetDky(mem_.get(), tret, 0, y_.get()), "IDAGetDky");
+  check(IDAGetDky(mem_.get(), tret, 1, yp_.get()), "IDAGetDky");
 }
 
 std::vector<int> IdaIntegrator::roots_found() {

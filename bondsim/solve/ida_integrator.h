@@ -46,6 +46,13 @@ class IdaIntegrator {
   void set_stop_time(double t);
   // The interpolating polynomial of the step just taken.
   void load_polynomial(StepPolynomial& p);
+  // The state IDA goes on from: the current value in its step history, at the last
+  // step's end (current_time()).  A correction written there moves the last step's
+  // interpolant with it (all its derivatives stay) and the next step starts from it;
+  // reload(tret) then puts the corrected y, yp at tret into y(), yp().
+  double* history_state();
+  double current_time() const;
+  void reload(double tret);
   std::vector<int> roots_found();
 
   void add_counters(RunStats& stats);  // counters since the last restart, then rebaseline

@@ -39,6 +39,11 @@ struct SolverOptions {
   // algebraic unknowns such as m·der(v) are computed from) is one order less accurate
   // than its value.  On costs at least one step per row.
   bool stop_at_outputs = false;
+  // After every accepted step, move the states back onto the constraints index
+  // reduction left and the model's invariants (step_projection.h): their drift then
+  // stays at the step's local error instead of growing with time.  `--projection off`
+  // leaves them to drift between restarts.
+  bool project_steps = true;
   int max_event_iterations = 20;
   long max_steps_per_output = 200000;
   // Budget of accepted IDA steps for the whole run (0: none).  In one-step mode IDA's

@@ -13,6 +13,7 @@
 #include "bondsim/solve/output_clock.h"
 #include "bondsim/solve/projection.h"
 #include "bondsim/solve/step_polynomial.h"
+#include "bondsim/solve/step_projection.h"
 
 namespace bondsim::solve {
 
@@ -42,6 +43,7 @@ struct Simulator::Impl {
   std::vector<double> inputs, modes;
   std::unique_ptr<IdaIntegrator> ida;
   ConstraintProjection projection;
+  StepProjection step_projection;
   EventActions actions;
   InitialConditions initial_conditions;
   dae::TapeWorkspace output_workspace, send_workspace, truth_workspace, hold_workspace, root_workspace;
@@ -56,6 +58,7 @@ struct Simulator::Impl {
       : model(m),
         opt(std::move(o)),
         projection(m),
+        step_projection(m),
         actions(m),
         initial_conditions(m),
         output_workspace(m.outputs()),
@@ -190,8 +193,9 @@ struct Simulator::Impl {
         const auto& u = model.dae().unknowns[states[k]];
         const double scale = 1.0 + std::fabs(target[k]);
         const bool fixed = initial && u.start_fixed;
-        weight[k] = fixed && hold_fixed ? std::numeric_limits<double>::infinity()
-                                        : (fixed ? 1e6 : 1.0) / (scale * scale);
+        // A given state (an invariant's `given`) is held too, except as a last resort.
+        weight[k] = (fixed || u.held) && hold_fixed ? std::numeric_limits<double>::infinity()
+                                                     : (fixed ? 1e6 : 1.0) / (scale * scale);
       }
     };
     for (std::size_t k = 0; k < states.size(); ++k) target[k] = y()[states[k]];
@@ -200,7 +204,7 @@ struct Simulator::Impl {
     weigh(true);
     ProjectionResult r =
         projection.project(t, y(), yp(), inputs.data(), modes.data(), target, weight, tol);
-    if (!r.converged && initial) {
+    if (!r.converged) {
       for (std::size_t k = 0; k < states.size(); ++k) y()[states[k]] = target[k];
       weigh(false);
       r = projection.project(t, y(), yp(), inputs.data(), modes.data(), target, weight, tol);
@@ -243,6 +247,7 @@ struct Simulator::Impl {
         // IDACalcIC only takes the scale of its trial step from tout1; it must not be t.
         if (!(tout1 - t > 1e-3 * opt.output_interval)) tout1 = t + opt.output_interval;
         ida->clear_nonfinite();
+        step_projection.invalidate();
         if (ida->restart(t, tout1, held()))
           ++stats.restarts;
         else
@@ -328,13 +333,46 @@ struct Simulator::Impl {
   }
 
   // Index reduction's leftover constraints, measured at the end of every step.
+  // After an accepted step (not one that ended at a root: a restart follows that), the
+  // state IDA goes on from is moved back onto the constraints: IDA's interpolant moves
+  // with it as a whole, and y, yp at tret are read again from it.  The rows inside the
+  // step come from `poly` (loaded before), which takes the correction as a ramp from
+  // the step's start, so they join the corrected ends of consecutive steps.  Then the
+  // drift left.
+  void after_step(int flag, double tret) {
+    if (!opt.project_steps || step_projection.empty() || !(flag == IDA_SUCCESS || flag == IDA_TSTOP_RETURN)) {
+      measure_drift(tret);
+      return;
+    }
+    const double tn = ida->current_time();
+    double* x = ida->history_state();
+    const auto& states = model.states();
+    unprojected.resize(states.size());
+    for (std::size_t k = 0; k < states.size(); ++k) unprojected[k] = x[states[k]];
+    const StepProjectionResult r =
+        step_projection.correct(tn, x, yp(), inputs.data(), modes.data(), opt.atol, 0.01 * opt.atol);
+    if (r.corrected) {
+      ++stats.projected_steps;
+      if (r.refreshed) ++stats.projection_refreshes;
+      const double h = std::fabs(ida->last_step());
+      for (std::size_t k = 0; k < states.size(); ++k) poly.add_ramp(states[k], x[states[k]] - unprojected[k], h);
+      ida->reload(tret);
+    }
+    record_drift(tn, r.drift, r.worst);
+  }
+  std::vector<double> unprojected;  // after_step's states before the correction
+
   void measure_drift(double t) {
     if (projection.empty()) return;
     const ProjectionResult d = projection.measure(t, y(), yp(), inputs.data(), modes.data());
-    if (!(d.residual <= stats.constraint_drift)) {
-      stats.constraint_drift = d.residual;
+    record_drift(t, d.residual, d.worst);
+  }
+
+  void record_drift(double t, double residual, std::size_t worst) {
+    if (!(residual <= stats.constraint_drift)) {
+      stats.constraint_drift = residual;
       stats.drift_time = t;
-      stats.drift_constraint = model.dae().constraints[d.worst].origin;
+      stats.drift_constraint = model.dae().constraints[worst].origin;
     }
   }
 
@@ -497,7 +535,7 @@ struct Simulator::Impl {
                            ida->last_error() + largest_errors()};
         check_progress(tret);
         ida->load_polynomial(poly);
-        measure_drift(tret);
+        after_step(flag, tret);
         const bool root = flag == IDA_ROOT_RETURN;
         const double limit = flag == IDA_TSTOP_RETURN ? t_stop : tret;
         // Rows and exchanges inside the step, in time order.
@@ -637,7 +675,7 @@ void Simulator::advance_to(double t) {
       const int flag = m.ida->step(tout, tret, m.held());
       if (flag < 0) throw RunFailure{"IDA failed at t = " + fmt(tret) + " s: " + m.ida->last_error()};
       m.ida->load_polynomial(m.poly);
-      m.measure_drift(tret);
+      m.after_step(flag, tret);
       s.ida_t = tret;
       s.has_poly = true;
       s.ends_at_root = flag == IDA_ROOT_RETURN;

@@ -33,6 +33,9 @@ std::string RunStats::format() const {
     std::snprintf(buf, sizeof buf, "constraint drift: max |residual| %.3g at t = %.6g s (%s)\n",
                   constraint_drift, drift_time, drift_constraint.c_str());
     s += buf;
+    std::snprintf(buf, sizeof buf, "projection after steps: %ld (pseudo-inverse refreshed %ld times)\n",
+                  projected_steps, projection_refreshes);
+    s += buf;
   }
   std::snprintf(buf, sizeof buf, "wall time: %.4f s\n", wall_seconds);
   return s + buf;

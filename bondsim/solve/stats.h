@@ -25,6 +25,10 @@ struct RunStats {
   double constraint_drift = 0.0;
   double drift_time = 0.0;
   std::string drift_constraint;
+  // Steps after which the states were moved back onto the constraints, and how often
+  // that needed a fresh pseudo-inverse (SolverOptions::project_steps).
+  long projected_steps = 0;
+  long projection_refreshes = 0;
   // Setup.
   std::string linear_solver;    // "dense" or "klu"
   std::size_t unknowns = 0, jacobian_nonzeros = 0, relations = 0, constraints = 0;

@@ -31,6 +31,11 @@ void StepPolynomial::eval(double t, std::span<const std::uint32_t> ys,
   for (std::uint32_t i : yps) yp[i] = slope(i, tau);
 }
 
+void StepPolynomial::add_ramp(std::size_t i, double delta, double h) {
+  at(i, 0) += delta;
+  if (order_ >= 1 && h > 0.0) at(i, 1) += delta / h;
+}
+
 void StepPolynomial::eval_all(double t, double* y, double* yp) const {
   const double tau = t - tn_;
   for (std::size_t i = 0; i < n_; ++i) {

@@ -25,6 +25,10 @@ class StepPolynomial {
   void eval(double t, std::span<const std::uint32_t> ys, std::span<const std::uint32_t> yps,
             double* y, double* yp) const;
   void eval_all(double t, double* y, double* yp) const;
+  // Adds to unknown i the line that is delta at tn and 0 at tn - h: a correction made at
+  // the step's end (the projection) reaches the rows inside the step in proportion, so
+  // they run from the corrected start of the step to its corrected end.
+  void add_ramp(std::size_t i, double delta, double h);
 
  private:
   double value(std::size_t i, double tau) const;
