@@ -350,7 +350,7 @@ struct Simulator::Impl {
     unprojected.resize(states.size());
     for (std::size_t k = 0; k < states.size(); ++k) unprojected[k] = x[states[k]];
     const StepProjectionResult r =
-        step_projection.correct(tn, x, yp(), inputs.data(), modes.data(), opt.atol, 0.01 * opt.atol);
+        step_projection.correct(tn, x, yp(), inputs.data(), modes.data(), opt.atol, 0.1 * opt.atol);
     if (r.corrected) {
       ++stats.projected_steps;
       if (r.refreshed) ++stats.projection_refreshes;

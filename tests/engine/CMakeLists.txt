@@ -63,6 +63,7 @@ add_executable(test_engine_language
   test_language_initial.cpp
   test_language_bonds.cpp
   test_language_arrays.cpp
+  test_language_invariants.cpp
 )
 target_link_libraries(test_engine_language PRIVATE bondsim_graph bondsim_solve GTest::gtest_main)
 target_compile_definitions(test_engine_language PRIVATE

@@ -64,9 +64,13 @@ TEST(Irb1600Model, TipFollowsTheDhSolutionWithinAMicrometre) {
   }
   std::printf("IRB 1600: max tip deviation from DH %.3e m (t = %.3f s), max joint angle error %.3e rad\n", worst,
               worst_t, worst_q);
-  // The paper's bound (its Fig. 12a): positions are integrated from the
-  // velocities, so this measures the integration, not the kinematics.
+  // The paper's bound (its Fig. 12a): positions are integrated from the velocities, so
+  // this measures the integration, not the kinematics.  The joints' position level
+  // (RevolutePosition) and R's orthonormality are invariants the solver projects onto
+  // after every step: measured 2.0e-11 m (2.1e-7 m with --projection off), bound 1e-10
+  // (~5x; the issue asked for 1e-8).
   EXPECT_LE(worst, 1e-6);
+  EXPECT_LE(worst, 1e-10);
   // The joint angles integrate the prescribed rates alone: far more accurate, measured
   // 6.6e-12 rad.  Bound: ~5x that.
   EXPECT_LE(worst_q, 3e-11);
@@ -140,8 +144,12 @@ TEST(Irb1600Model, OrientationsStayOrthonormal) {
   std::printf("IRB 1600: orientation drift max |R^T R - I| = %.3e over 25 s (6 links)\n", run.orthonormality_drift);
   // The drift covers every link at every output row, each one finite.
   EXPECT_EQ(run.rotations_measured, 6u * run.t.size());
-  // R' = R skew(w) keeps R^T R = I exactly; the integration keeps it to its own
-  // accuracy: measured 1.97e-7.  The tip bound above (1e-6 m over ~1 m arms) needs the
-  // orientations good to ~1e-6, which is also ~5x the measured drift.
-  EXPECT_LE(run.orthonormality_drift, 1e-6);
+  // R' = R skew(w) keeps R^T R = I exactly, the integration only to its accuracy
+  // (1.97e-7 over 25 s with --projection off).  Projected after every step (RigidBody's
+  // invariant): at the step ends the largest residual of any constraint is at most atol
+  // (1e-10; the projection starts there and goes to 0.1 atol), measured 1.0e-10, bound
+  // 2e-10.  The rows between step ends come from the step's interpolant, which leaves
+  // the rotations by its own error: measured 1.95e-10, bound 1e-9.
+  EXPECT_LE(run.stats.constraint_drift, 2e-10) << run.stats.drift_constraint;
+  EXPECT_LE(run.orthonormality_drift, 1e-9);
 }
