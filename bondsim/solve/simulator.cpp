@@ -349,8 +349,10 @@ struct Simulator::Impl {
     const auto& states = model.states();
     unprojected.resize(states.size());
     for (std::size_t k = 0; k < states.size(); ++k) unprojected[k] = x[states[k]];
+    // Corrected once the residual passes atol, to 0.3 atol: the drift stays at the
+    // tolerance (0.1 atol took twice the corrections for no gain at the IRB 1600's tip).
     const StepProjectionResult r =
-        step_projection.correct(tn, x, yp(), inputs.data(), modes.data(), opt.atol, 0.1 * opt.atol);
+        step_projection.correct(tn, x, yp(), inputs.data(), modes.data(), opt.atol, 0.3 * opt.atol);
     if (r.corrected) {
       ++stats.projected_steps;
       if (r.refreshed) ++stats.projection_refreshes;

@@ -62,11 +62,9 @@ void StepProjection::refresh(double t, const double* y, const double* yp, const 
   }
   A_.resize(static_cast<Eigen::Index>(rows_.size()), static_cast<Eigen::Index>(states.size()));
   A_.setFromTriplets(entries.begin(), entries.end());
-  const Eigen::SparseMatrix<double> normal = A_ * A_.transpose();
-  // A's pattern is the compiled one, so A A' keeps its pattern: ordered once.
-  if (!analysed_) normal_.analyzePattern(normal);
-  analysed_ = true;
-  normal_.factorize(normal);
+  // A A' is small (one row and column per constraint) and, for a chain, fills in
+  // anyway: a dense factorisation solves it several times faster than a sparse one.
+  normal_.compute(Eigen::MatrixXd(A_ * A_.transpose()));
   dense_ = true;
   if (normal_.info() == Eigen::Success) {
     const Eigen::VectorXd d = normal_.vectorD();
@@ -84,8 +82,8 @@ void StepProjection::solve_correction() {
     dx_.noalias() = dense_correction_ * c_;
     return;
   }
-  const Eigen::VectorXd z = normal_.solve(c_);
-  dx_.noalias() = A_.transpose() * z;
+  z_ = normal_.solve(c_);
+  dx_.noalias() = A_.transpose() * z_;
   dx_.array() *= scale_.array();
 }
 

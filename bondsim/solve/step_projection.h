@@ -1,15 +1,16 @@
 #pragma once
 // Puts the states back onto the constraints after every accepted step, so that what
 // index reduction dropped (and what the model declares `invariant`) does not drift with
-// the integration error: one Gauss-Newton correction per step,
+// the integration error.  Once the largest residual passes a trigger (the simulator's:
+// atol), Gauss-Newton corrections
 //   dx = -S A' (A A')^-1 C(x),   A = J S,   S = diag(1 + |x_i|)  (0 for a held state),
 // the least change of the differential unknowns, in the restarts' weighted norm, that
-// removes the linearised residual.  A step adds drift of the order of its local error,
+// removes the linearised residual, take it below a tolerance.  A step adds drift of the order of its local error,
 // so the correction is tiny and a factorisation from an earlier point does: it is kept
-// from step to step and refreshed (Jacobian and sparse LDL' of A A' at the current
-// point) only when one correction with it fails to halve max |C|.  Redundant
-// constraints make A A' singular; then a dense complete orthogonal decomposition of A
-// gives the minimum-norm correction instead.
+// from step to step and refreshed (Jacobian and LDL' of A A' at the current point)
+// only when one correction with it fails to halve max |C|.  Redundant constraints make
+// A A' singular; then a complete orthogonal decomposition of A gives the minimum-norm
+// correction instead.
 // Held states (an invariant's `given`, System::held_states) do not move: a joint angle
 // integrated from its prescribed rate is more accurate than the body orientations the
 // invariant ties to it.  Constraints without a movable state (a flow source's law,
@@ -61,11 +62,10 @@ class StepProjection {
   dae::TapeWorkspace constraint_workspace_, jacobian_workspace_;
   Eigen::VectorXd scale_;                  // S
   Eigen::SparseMatrix<double> A_;          // J S
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> normal_;  // of A A'
-  bool analysed_ = false;                  // normal_'s ordering (the pattern is fixed)
+  Eigen::LDLT<Eigen::MatrixXd> normal_;    // of A A' (dense, with pivoting)
   Eigen::MatrixXd dense_correction_;       // S A^+, when A A' is singular
   bool dense_ = false;
-  Eigen::VectorXd c_, dx_, start_;
+  Eigen::VectorXd c_, dx_, start_, z_;
   bool valid_ = false;
 };
 
