@@ -145,8 +145,8 @@ TEST(Irb1600Model, OrientationsStayOrthonormal) {
   // The drift covers every link at every output row, each one finite.
   EXPECT_EQ(run.rotations_measured, 6u * run.t.size());
   // R' = R skew(w) keeps R^T R = I exactly, the integration only to its accuracy
-  // (1.97e-7 over 25 s with --projection off).  Projected after every step (RigidBody's
-  // invariant): at the step ends the largest residual of any constraint is at most atol
+  // (1.97e-7 over 25 s with --projection off).  Projected after every step (RevolutePosition's
+  // invariants): at the step ends the largest residual of any constraint is at most atol
   // (1e-10; the projection starts there and goes to 0.1 atol), measured 1.0e-10, bound
   // 2e-10.  The rows between step ends come from the step's interpolant, which leaves
   // the rotations by its own error: measured 1.95e-10, bound 1e-9.
