@@ -569,7 +569,7 @@ struct Simulator::Impl {
         // read from IDA only for a step that holds one: with rows every 10 ms and steps
         // of 2 ms, reading it after every step was 7% of a 6-DOF arm's run.
         bool restarted = false;
-        bool poly_loaded = false;
+        bool poly_loaded = projected_poly;
         for (;;) {
           const double to = clock.next_output(), tx = clock.next_exchange();
           const double te = std::min(to, tx);
