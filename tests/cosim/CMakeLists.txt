@@ -8,6 +8,7 @@ add_executable(test_cosim_units
   test_ipc_layout.cpp
   test_ipc_contacts.cpp
   test_scene_service_contacts.cpp
+  test_scene_service_mimic.cpp
 )
 target_link_libraries(test_cosim_units PRIVATE bondsim_visual_serve bondsim_visual_scene bondsim_ipc_exchange
   bondsim_graph bondsim_multibody_builtins GTest::gtest_main)

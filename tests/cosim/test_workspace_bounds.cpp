@@ -35,13 +35,17 @@ double farthest(const bv::Scene& scene, const bv::Sphere& s, const std::vector<b
 }
 
 std::vector<bv::Pose> sample_poses(const bv::Scene& scene, int random_count) {
-  const auto n = static_cast<Eigen::Index>(scene.joints.size());
+  // One value per independent joint, each within its limit (a full turn without one).
+  std::vector<double> limits;
+  for (const std::size_t k : bv::pose_joints(scene))
+    limits.push_back(scene.joints[k].limit > 0 ? scene.joints[k].limit : 3.14159);
+  const auto n = static_cast<Eigen::Index>(limits.size());
   std::vector<bv::Pose> poses;
   std::mt19937 rng(11);
   for (int i = 0; i < random_count; ++i) {
     bv::Pose q(n);
     for (Eigen::Index j = 0; j < n; ++j) {
-      const double lim = scene.joints[static_cast<std::size_t>(j)].limit > 0 ? scene.joints[static_cast<std::size_t>(j)].limit : 3.14159;
+      const double lim = limits[static_cast<std::size_t>(j)];
       q[j] = std::uniform_real_distribution<double>(-lim, lim)(rng);
     }
     poses.push_back(q);
@@ -52,10 +56,8 @@ std::vector<bv::Pose> sample_poses(const bv::Scene& scene, int random_count) {
   for (std::size_t c = 0; c < total; ++c) {
     bv::Pose q(n);
     std::size_t code = c;
-    for (Eigen::Index j = 0; j < n; ++j, code /= 3) {
-      const double lim = scene.joints[static_cast<std::size_t>(j)].limit > 0 ? scene.joints[static_cast<std::size_t>(j)].limit : 3.14159;
-      q[j] = (static_cast<double>(code % 3) - 1.0) * lim;
-    }
+    for (Eigen::Index j = 0; j < n; ++j, code /= 3)
+      q[j] = (static_cast<double>(code % 3) - 1.0) * limits[static_cast<std::size_t>(j)];
     poses.push_back(q);
   }
   return poses;
@@ -89,8 +91,9 @@ TEST(CosimWorkspaceBounds, PendulumEveryAngleIsInside) {
 }
 
 TEST(CosimWorkspaceBounds, JointTreeEveryReachablePoseIsInside) {
-  // A branching arm (joints 3 and 2 both on body 1, 4 on 2) and a free box: three
-  // prismatic and three revolute joints, the first on the base.
+  // A branching arm (joints 3 and 2 both on body 1, 4 on 2), a free box (three
+  // prismatic and three revolute joints, the first on the base) and a slide on the base
+  // driven by joint 3 (a mimic joint: it travels 9 x joint 3's limit + 15 mm).
   bv::BuildOptions options;
   options.env_parts = "";
   const bv::Scene scene = bv::build_scene(bv::parse_script_text(R"(
@@ -105,6 +108,7 @@ Robot T (euler -90 -90 90)
   Joint 8 revolute x
   Joint 9 revolute y
   Joint 10 revolute z
+  Joint 11 (shift y 900) prismatic x on 0 follows 3 times -9 plus 15
   maximum (170 120 60 180 150 100 50 180 180 180)
 ;
 cube Block 200 60 60;
@@ -113,7 +117,8 @@ Set T#1 add Block;
 Set T#3 add Block (shift x -100);
 Set T#4 add Block (euler 0 -90 0);
 Set T#10 add Box (shift x -40 y -40 z -40);
-Render T#1; Render T#3; Render T#4; Render T#10;
+Set T#11 add Block (shift x -100);
+Render T#1; Render T#3; Render T#4; Render T#10; Render T#11;
 )",
                                                                  "tree.scn"),
                                           options);
@@ -121,9 +126,9 @@ Render T#1; Render T#3; Render T#4; Render T#10;
   EXPECT_TRUE(w.warnings.empty());
   const double far = farthest(scene, w.sphere, sample_poses(scene, 2000));
   EXPECT_LE(far, w.sphere.radius + 1e-3);
-  // One sphere per branch on the base, then the sphere holding both: 1.13 times the
-  // sampled reach (a single sphere summing every offset in joint order is 1.56 times).
-  EXPECT_LT(w.sphere.radius, 1.3 * far);
+  // One sphere per branch on the base, then the sphere holding them all: 1.26 times the
+  // sampled reach.
+  EXPECT_LT(w.sphere.radius, 1.35 * far);
 }
 
 TEST(CosimWorkspaceBounds, EnclosingSphereHoldsBoth) {

@@ -42,7 +42,7 @@ TEST(ViewMessages, PoseCarriesTheKinematicsFramesProbesAndJoints) {
   const bv::Pose q = bv::pose_from_script_units(s, {10, -30, 20, 5, 45, -15});
   const bv::ViewFrame f = bv::make_view_frame(s, nullptr, q);
   const std::string m = bv::encode_pose(f, {1.25, 3.5, 17, 2, 123.0});
-  const std::size_t B = s.bodies.size(), P = s.probes.size(), J = s.joints.size();
+  const std::size_t B = s.bodies.size(), P = s.probes.size(), J = bv::pose_size(s);
   ASSERT_EQ(m.size(), bv::kPoseHeaderBytes + 8 * J + 48 * B + 12 * P);
   EXPECT_EQ(read_at<std::uint32_t>(m, 0), bv::kPoseMessage);
   EXPECT_EQ(read_at<std::uint32_t>(m, 4), B);

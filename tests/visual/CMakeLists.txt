@@ -35,6 +35,7 @@ add_executable(test_visual_kinematics
   test_kinematics_irb1600.cpp
   test_kinematics_pendulum.cpp
   test_kinematics_tree.cpp
+  test_kinematics_mimic.cpp
 )
 target_link_libraries(test_visual_kinematics PRIVATE bondsim_visual_scene bondsim_test_support GTest::gtest_main)
 target_compile_definitions(test_visual_kinematics PRIVATE ${visual_test_defs})

@@ -117,6 +117,34 @@ TEST(Cli, CheckAndProbeAJointTree) {
   EXPECT_EQ(p.out, "F2 -25.000000000 0.000000000 100.000000000\nF3 27.000000000 0.000000000 100.000000000\n");
 }
 
+TEST(Cli, MimicJointsTakeNoPoseValue) {
+  bt::TempDir d;
+  const auto file = d.write("grip.scn",
+                            "Robot Grip\n  Joint 1 (shift z 100) revolute z\n"
+                            "  Joint 2 (shift y 20) prismatic y\n"
+                            "  Joint 3 (shift y -20) prismatic y on 1 follows 2 times -1 plus 3\n"
+                            "  initial (0 4)\n;\nProbe F2 Grip#2; Probe F3 Grip#3;\n");
+  const Outcome c = run({"check", file.string()});
+  ASSERT_EQ(c.code, 0) << c.err;
+  EXPECT_NE(c.out.find("system Grip: 4 bodies, 3 joints (2 independent), 0 parts, 2 probes"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("  3 prismatic along y, frame at (0, -20, 0) mm in body 1, follows joint 2 times -1 plus 3 mm, "
+                       "initial -1 mm, limit none\n"),
+            std::string::npos)
+      << c.out;
+  // Two values: joint 3 slides to -5 + 3 = -2 mm when joint 2 is at 5 mm.
+  const Outcome p = run({"probe", file.string(), "--pose", "90,5"});
+  ASSERT_EQ(p.code, 0) << p.err;
+  EXPECT_EQ(p.out, "F2 -25.000000000 0.000000000 100.000000000\nF3 22.000000000 0.000000000 100.000000000\n");
+  const Outcome initial = run({"probe", file.string()});
+  EXPECT_EQ(initial.out, "F2 0.000000000 24.000000000 100.000000000\nF3 0.000000000 -21.000000000 100.000000000\n");
+  const Outcome three = run({"probe", file.string(), "--pose", "90,5,1"});
+  EXPECT_EQ(three.code, 1);
+  EXPECT_NE(three.err.find("--pose: 3 joint values, expected 2 (one per independent joint of Grip; joint 3 follows "
+                           "joint 2)"),
+            std::string::npos)
+      << three.err;
+}
+
 TEST(Cli, CheckListsThePartsWithTriangleCounts) {
   const Outcome r = run({"check", script("abb_irb1600_12.scn")});
   ASSERT_EQ(r.code, 0) << r.err;

@@ -65,10 +65,13 @@ TEST(ParserErrors, UnterminatedStatement) {
             "t.scn:2:32: error: end of file, expected ';' to end the Probe statement begun at "
             "2:1");
   EXPECT_EQ(error_of("Project P Joint 1 revolute z 12;"),
-            "t.scn:1:30: error: '12', expected 'on', Joint, initial, maximum or ';' in the "
-            "Project statement begun at 1:1");
+            "t.scn:1:30: error: '12', expected 'on', 'follows', Joint, initial, maximum or ';' in "
+            "the Project statement begun at 1:1");
   EXPECT_EQ(error_of("Project P Joint 1 revolute z on 0 12;"),
-            "t.scn:1:35: error: '12', expected Joint, initial, maximum or ';' in the Project "
+            "t.scn:1:35: error: '12', expected 'follows', Joint, initial, maximum or ';' in the "
+            "Project statement begun at 1:1");
+  EXPECT_EQ(error_of("Project P Joint 1 revolute z initial (0) 12;"),
+            "t.scn:1:42: error: '12', expected Joint, initial, maximum or ';' in the Project "
             "statement begun at 1:1");
 }
 

@@ -44,6 +44,9 @@ const char* axis_name(const Eigen::Vector3d& a) {
   return "z";
 }
 
+// The size of one script unit (a degree or a mm) in scene units.
+double script_unit(const Joint& j) { return j.type == JointType::Revolute ? std::numbers::pi / 180.0 : 1.0; }
+
 std::string joint_value(const Joint& j, double v) {
   const bool rev = j.type == JointType::Revolute;
   return short_number(rev ? v * 180.0 / std::numbers::pi : v) + (rev ? " deg" : " mm");
@@ -55,14 +58,22 @@ void print(const Scene& scene, std::ostream& out) {
     for (const auto& m : b.meshes) triangles += m.triangle_count();
   out << "script " << scene.source_file << '\n';
   out << "system " << scene.system_name << ": " << count(scene.bodies.size(), "body", "bodies")
-      << ", " << count(scene.joints.size(), "joint") << ", " << count(scene.parts.size(), "part")
+      << ", " << count(scene.joints.size(), "joint")
+      << (pose_size(scene) != scene.joints.size() ? " (" + std::to_string(pose_size(scene)) + " independent)" : "")
+      << ", " << count(scene.parts.size(), "part")
       << ", " << count(scene.probes.size(), "probe") << ", " << count(triangles, "triangle") << '\n';
   out << "  model frame in the viewer frame: origin " << placement(scene.system) << '\n';
   out << "joints\n";
   for (const auto& j : scene.joints) {
     out << "  " << j.index << ' ' << (j.type == JointType::Revolute ? "revolute about " : "prismatic along ")
-        << axis_name(j.axis) << ", frame at " << placement(j.offset) << " in body " << j.parent
-        << ", initial " << joint_value(j, j.initial) << ", limit "
+        << axis_name(j.axis) << ", frame at " << placement(j.offset) << " in body " << j.parent;
+    if (j.follows != 0) {
+      // times in script units (deg or mm of this joint per deg or mm of its leader).
+      const Joint& leader = scene.joints[static_cast<std::size_t>(j.follows) - 1];
+      out << ", follows joint " << j.follows << " times "
+          << short_number(j.times * script_unit(leader) / script_unit(j)) << " plus " << joint_value(j, j.plus);
+    }
+    out << ", initial " << joint_value(j, j.initial) << ", limit "
         << (j.limit > 0 ? "+-" + joint_value(j, j.limit) : std::string("none")) << '\n';
   }
   out << "bodies\n";

@@ -65,8 +65,7 @@ void warn_limits_once(const Scene& scene, const std::vector<Pose>& poses) {
 }
 
 void render_frame_sequence(const Scene& scene, const RenderCommandOptions& o) {
-  std::vector<JointType> joint_types;
-  for (const Joint& j : scene.joints) joint_types.push_back(j.type);
+  const std::vector<JointType> joint_types = pose_joint_types(scene);
   Trajectory trajectory;
   try {
     trajectory = load_trajectory_csv(o.trajectory, joint_types);

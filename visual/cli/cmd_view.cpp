@@ -36,8 +36,7 @@ struct ViewCommandOptions {
 };
 
 Trajectory load_or_throw(const Scene& scene, const std::string& file) {
-  std::vector<JointType> joint_types;
-  for (const Joint& j : scene.joints) joint_types.push_back(j.type);
+  const std::vector<JointType> joint_types = pose_joint_types(scene);
   try {
     return load_trajectory_csv(file, joint_types);
   } catch (const TrajectoryCsvError& e) {

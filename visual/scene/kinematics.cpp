@@ -10,10 +10,17 @@ namespace bondsim::visual {
 namespace {
 
 void check_size(const Scene& scene, std::size_t n) {
-  if (n != scene.joints.size())
-    throw std::invalid_argument(std::to_string(n) + " joint values, expected " +
-                                std::to_string(scene.joints.size()) + " (one per joint of " +
-                                scene.system_name + ")");
+  const std::size_t want = pose_size(scene);
+  if (n == want) return;
+  std::string per = "one per joint of " + scene.system_name;
+  for (const Joint& j : scene.joints)
+    if (j.follows != 0) {
+      per = "one per independent joint of " + scene.system_name + "; joint " + std::to_string(j.index) +
+            " follows joint " + std::to_string(j.follows);
+      break;
+    }
+  throw std::invalid_argument(std::to_string(n) + " joint values, expected " + std::to_string(want) + " (" +
+                              per + ")");
 }
 
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -35,8 +42,47 @@ Eigen::Isometry3d joint_motion(const Joint& joint, double q) {
   return m;
 }
 
-std::vector<Eigen::Isometry3d> body_frames(const Scene& scene, const Pose& pose) {
+std::size_t pose_size(const Scene& scene) {
+  std::size_t n = 0;
+  for (const Joint& j : scene.joints) n += j.follows == 0 ? 1 : 0;
+  return n;
+}
+
+std::vector<std::size_t> pose_joints(const Scene& scene) {
+  std::vector<std::size_t> out;
+  for (std::size_t k = 0; k < scene.joints.size(); ++k)
+    if (scene.joints[k].follows == 0) out.push_back(k);
+  return out;
+}
+
+std::vector<JointType> pose_joint_types(const Scene& scene) {
+  std::vector<JointType> out;
+  for (const Joint& j : scene.joints)
+    if (j.follows == 0) out.push_back(j.type);
+  return out;
+}
+
+Eigen::VectorXd joint_values(const Scene& scene, const Pose& pose) {
   check_size(scene, static_cast<std::size_t>(pose.size()));
+  Eigen::VectorXd q(static_cast<Eigen::Index>(scene.joints.size()));
+  Eigen::Index next = 0;
+  for (std::size_t k = 0; k < scene.joints.size(); ++k) {
+    const Joint& j = scene.joints[k];
+    if (j.follows == 0) {
+      q[static_cast<Eigen::Index>(k)] = pose[next++];
+      continue;
+    }
+    if (j.follows < 1 || static_cast<std::size_t>(j.follows) > k ||
+        scene.joints[static_cast<std::size_t>(j.follows) - 1].follows != 0)
+      throw std::invalid_argument("joint " + std::to_string(k + 1) + " follows joint " +
+                                  std::to_string(j.follows) + ", expected an earlier independent joint");
+    q[static_cast<Eigen::Index>(k)] = j.times * q[j.follows - 1] + j.plus;
+  }
+  return q;
+}
+
+std::vector<Eigen::Isometry3d> body_frames(const Scene& scene, const Pose& pose) {
+  const Eigen::VectorXd q = joint_values(scene, pose);
   std::vector<Eigen::Isometry3d> frames;
   frames.reserve(scene.joints.size() + 1);
   frames.push_back(Eigen::Isometry3d::Identity());
@@ -48,7 +94,7 @@ std::vector<Eigen::Isometry3d> body_frames(const Scene& scene, const Pose& pose)
                                   std::to_string(k));
     // frames may reallocate on push_back: compose before appending.
     const Eigen::Isometry3d m = frames[static_cast<std::size_t>(j.parent)] * j.offset *
-                                joint_motion(j, pose[static_cast<Eigen::Index>(k)]);
+                                joint_motion(j, q[static_cast<Eigen::Index>(k)]);
     frames.push_back(m);
   }
   return frames;
@@ -74,27 +120,29 @@ std::vector<Eigen::Vector3d> probe_coordinates(const Scene& scene, const Pose& p
 }
 
 Pose initial_pose(const Scene& scene) {
-  Pose q(static_cast<Eigen::Index>(scene.joints.size()));
-  for (std::size_t k = 0; k < scene.joints.size(); ++k)
-    q[static_cast<Eigen::Index>(k)] = scene.joints[k].initial;
+  const std::vector<std::size_t> index = pose_joints(scene);
+  Pose q(static_cast<Eigen::Index>(index.size()));
+  for (std::size_t i = 0; i < index.size(); ++i) q[static_cast<Eigen::Index>(i)] = scene.joints[index[i]].initial;
   return q;
 }
 
 Pose pose_from_script_units(const Scene& scene, const std::vector<double>& values) {
   check_size(scene, values.size());
+  const std::vector<std::size_t> index = pose_joints(scene);
   Pose q(static_cast<Eigen::Index>(values.size()));
-  for (std::size_t k = 0; k < values.size(); ++k)
-    q[static_cast<Eigen::Index>(k)] =
-        values[k] * (scene.joints[k].type == JointType::Revolute ? kDeg : 1.0);
+  for (std::size_t i = 0; i < values.size(); ++i)
+    q[static_cast<Eigen::Index>(i)] =
+        values[i] * (scene.joints[index[i]].type == JointType::Revolute ? kDeg : 1.0);
   return q;
 }
 
 std::vector<std::string> limit_violations(const Scene& scene, const Pose& pose) {
   check_size(scene, static_cast<std::size_t>(pose.size()));
+  const std::vector<std::size_t> index = pose_joints(scene);
   std::vector<std::string> out;
-  for (std::size_t k = 0; k < scene.joints.size(); ++k) {
-    const Joint& j = scene.joints[k];
-    const double q = pose[static_cast<Eigen::Index>(k)];
+  for (std::size_t i = 0; i < index.size(); ++i) {
+    const Joint& j = scene.joints[index[i]];
+    const double q = pose[static_cast<Eigen::Index>(i)];
     // A value at the limit computed another way (115 deg vs 11.5/18 pi rad) may differ
     // in the last bits; only a real excess is reported.
     if (j.limit <= 0.0 || std::abs(q) <= j.limit * (1.0 + 1e-12)) continue;

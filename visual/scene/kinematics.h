@@ -1,7 +1,9 @@
 #pragma once
 // Forward kinematics over a constant Scene and a separate pose (Pinocchio style: the
-// model never changes, the state is passed in).  A pose holds one value per joint in
-// scene units: radians for revolute joints, millimetres for prismatic ones.
+// model never changes, the state is passed in).  A pose holds one value per
+// independent joint (every joint but the mimic joints, `follows`), in script order and
+// scene units: radians for revolute joints, millimetres for prismatic ones.  A mimic
+// joint's value follows from its leader's: q_k = times_k * q_j + plus_k.
 //
 // Body k's frame in the model (system) frame is
 //   M_k = M_m * offset_k * motion_k(q_k),   M_0 = identity,
@@ -23,8 +25,22 @@ using Pose = Eigen::VectorXd;
 
 Eigen::Isometry3d joint_motion(const Joint& joint, double q);
 
-// Throws std::invalid_argument if pose.size() != scene.joints.size(), or if a joint's
-// parent is not an earlier body (a hand-built Scene).
+// The number of values in a pose: the independent joints.
+std::size_t pose_size(const Scene& scene);
+
+// For each value of a pose, in order, the index in scene.joints of its joint.
+std::vector<std::size_t> pose_joints(const Scene& scene);
+
+// For each value of a pose, in order, its joint's type (what gives the value's unit).
+std::vector<JointType> pose_joint_types(const Scene& scene);
+
+// Every joint's value (scene.joints order) at `pose`, the mimic joints' included.
+// Throws std::invalid_argument if pose.size() != pose_size(scene), or if a mimic
+// joint's leader is not an earlier independent joint (a hand-built Scene).
+Eigen::VectorXd joint_values(const Scene& scene, const Pose& pose);
+
+// Throws std::invalid_argument as joint_values does, or if a joint's parent is not an
+// earlier body (a hand-built Scene).
 std::vector<Eigen::Isometry3d> body_frames(const Scene& scene, const Pose& pose);
 
 // The same frames in the viewer frame (scene.system applied): what the renderer draws.
@@ -39,10 +55,10 @@ std::vector<Eigen::Vector3d> probe_coordinates(const Scene& scene, const Pose& p
 Pose initial_pose(const Scene& scene);
 
 // From script units (degrees for revolute joints, mm for prismatic) to scene units.
-// Throws std::invalid_argument naming both counts if values.size() != joint count.
+// Throws std::invalid_argument naming both counts if values.size() != pose_size(scene).
 Pose pose_from_script_units(const Scene& scene, const std::vector<double>& values);
 
-// One message per joint beyond its limit, e.g.
+// One message per independent joint beyond its limit, e.g.
 //   "joint 2 at 140 deg is beyond its limit of +-136 deg"
 // (the caller prints them as warnings; the pose is still drawn and probed).
 std::vector<std::string> limit_violations(const Scene& scene, const Pose& pose);

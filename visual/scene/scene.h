@@ -37,6 +37,14 @@ struct Joint {
   double initial = 0.0;          // rad or mm
   double limit = 0.0;            // |q| <= limit; 0 = no limit given (the script's
                                  // `maximum` values must be > 0, so 0 is never a limit)
+  // A mimic joint (the scripts' `follows j times A plus B`) is no part of the pose: its
+  // value is q = times * q_follows + plus, in scene units (times converts the leader's
+  // unit to this joint's).  follows = 0: an independent joint, one value of the pose.
+  // A mimic joint's leader is an earlier independent joint; its initial value is the
+  // one its leader's gives, and it has no limit of its own.
+  int follows = 0;
+  double times = 1.0;
+  double plus = 0.0;             // rad or mm
 };
 
 // Body 0 is the system's base; body k (k >= 1) is moved by joint k.

@@ -50,6 +50,11 @@ struct JointDecl {
   int axis = 2;  // 0 = x, 1 = y, 2 = z
   int parent = 0;      // the body it hangs on: "on m", else index - 1
   SourceLoc parent_loc;  // of m when written
+  // "follows j [times A] [plus B]": q_k = A q_j + B in script units (deg or mm); 0: none.
+  int follows = 0;
+  double times = 1.0;
+  double plus = 0.0;
+  SourceLoc follows_loc, times_loc, plus_loc;  // of j, A and B when written
 };
 
 // "Project NAME (T) Joint ... initial (...) maximum (...) ;"  (or Robot).

@@ -1,6 +1,8 @@
 #include "visual/script/build_scene.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <map>
 #include <numbers>
 #include <stdexcept>
@@ -22,6 +24,12 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double kDeg = std::numbers::pi / 180.0;
+
+std::string shown(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
@@ -103,6 +111,7 @@ class Builder {
     scene_.system_name = sys.name;
     scene_.source_file = script_.file;
     scene_.system = evaluate_transform(sys.transform);
+    std::size_t independent = 0;  // the next value of the `initial` and `maximum` lists
     for (std::size_t k = 0; k < sys.joints.size(); ++k) {
       const ast::JointDecl& jd = sys.joints[k];
       Joint j;
@@ -111,9 +120,24 @@ class Builder {
       j.offset = evaluate_transform(jd.offset);
       j.type = jd.type;
       j.axis = Eigen::Vector3d::Unit(jd.axis);
-      const double unit = j.type == JointType::Revolute ? kDeg : 1.0;
-      if (!sys.initial.empty()) j.initial = sys.initial[k].value * unit;
-      if (!sys.maximum.empty()) j.limit = sys.maximum[k].value * unit;
+      const auto unit_of = [](JointType t) { return t == JointType::Revolute ? kDeg : 1.0; };
+      const double unit = unit_of(j.type);
+      if (jd.follows == 0) {
+        if (!sys.initial.empty()) j.initial = sys.initial[independent].value * unit;
+        if (!sys.maximum.empty()) j.limit = sys.maximum[independent].value * unit;
+        ++independent;
+      } else {
+        // The parser checked that the leader is earlier and independent.
+        const Joint& leader = scene_.joints[static_cast<std::size_t>(jd.follows) - 1];
+        j.follows = jd.follows;
+        j.times = jd.times * unit / unit_of(leader.type);
+        j.plus = jd.plus * unit;
+        if (!std::isfinite(j.times))
+          throw SourceError(jd.times_loc, "factor " + shown(jd.times) +
+                                              " after 'times', expected a factor whose value in "
+                                              "mm per rad is finite");
+        j.initial = j.times * leader.initial + j.plus;
+      }
       scene_.joints.push_back(j);
     }
     for (std::size_t k = 0; k <= sys.joints.size(); ++k) {

@@ -89,7 +89,7 @@ class Parser {
       if (t.kind != TokenKind::Word) in_.fail(t, expected);
       const std::string word = to_lower(t.text);
       if (word == "joint") {
-        sys.joints.push_back(parse_joint(static_cast<int>(sys.joints.size()) + 1, joint_rest));
+        sys.joints.push_back(parse_joint(sys.joints, joint_rest));
       } else if (word == "initial" || word == "maximum") {
         joint_rest.clear();
         auto& list = word == "initial" ? sys.initial : sys.maximum;
@@ -108,15 +108,23 @@ class Parser {
         in_.fail(t, expected);
       }
     }
-    const std::size_t n = sys.joints.size();
+    // The lists hold the independent joints' values: a joint that follows another has
+    // none of its own.
+    std::size_t n = 0;
+    const ast::JointDecl* mimic = nullptr;
+    for (const auto& j : sys.joints) {
+      if (j.follows == 0) ++n;
+      if (j.follows != 0 && !mimic) mimic = &j;
+    }
+    const std::string per = mimic ? " (one per independent joint; joint " + std::to_string(mimic->index) +
+                                        " follows joint " + std::to_string(mimic->follows) + ")"
+                                  : " (one per joint)";
     if (!sys.initial.empty() && sys.initial.size() != n)
       throw SourceError(initial_loc, std::to_string(sys.initial.size()) +
-                                         " initial values, expected " + std::to_string(n) +
-                                         " (one per joint)");
+                                         " initial values, expected " + std::to_string(n) + per);
     if (!sys.maximum.empty() && sys.maximum.size() != n)
       throw SourceError(maximum_loc, std::to_string(sys.maximum.size()) +
-                                         " maximum values, expected " + std::to_string(n) +
-                                         " (one per joint)");
+                                         " maximum values, expected " + std::to_string(n) + per);
     for (const auto& m : sys.maximum)
       if (!(m.value > 0.0))
         throw SourceError(m.loc, "limit " + format_plain(m.value) +
@@ -132,8 +140,10 @@ class Parser {
     return s;
   }
 
-  // "Joint k [(T)] TYPE AXIS [on m]"; `rest` gets what the joint could still have taken.
-  ast::JointDecl parse_joint(int expected_index, std::string& rest) {
+  // "Joint k [(T)] TYPE AXIS [on m] [follows j [times A] [plus B]]", k = earlier.size() + 1;
+  // `rest` gets what the joint could still have taken.
+  ast::JointDecl parse_joint(const std::vector<ast::JointDecl>& earlier, std::string& rest) {
+    const int expected_index = static_cast<int>(earlier.size()) + 1;
     const Token& kw = in_.next();
     ast::JointDecl j;
     j.loc = kw.loc;
@@ -160,14 +170,58 @@ class Parser {
     if (j.axis < 0) in_.fail(axis, "an axis x, y or z (the joint axis)");
     in_.next();
     j.parent = expected_index - 1;
-    rest = "'on', ";
+    rest = "'on', 'follows', ";
     if (in_.at_word("on")) {
       in_.next();
       j.parent_loc = in_.peek().loc;
       j.parent = parent_body(expected_index);
-      rest.clear();
+      rest = "'follows', ";
+    }
+    if (in_.at_word("follows")) {
+      in_.next();
+      j.follows_loc = in_.peek().loc;
+      j.follows = leader_joint(earlier);
+      rest = "'times', 'plus', ";
+      const std::string law = " (joint " + std::to_string(expected_index) + " = A * joint " +
+                              std::to_string(j.follows) + " + B)";
+      if (in_.at_word("times")) {
+        in_.next();
+        j.times_loc = in_.peek().loc;
+        j.times = in_.number("a number A after 'times'" + law);
+        rest = "'plus', ";
+      }
+      if (in_.at_word("plus")) {
+        in_.next();
+        j.plus_loc = in_.peek().loc;
+        j.plus = in_.number("a number B (" + std::string(j.type == JointType::Revolute ? "deg" : "mm") +
+                            ") after 'plus'" + law);
+        rest.clear();
+      }
     }
     return j;
+  }
+
+  // The j of "follows j": an earlier joint that is not itself a mimic joint.
+  int leader_joint(const std::vector<ast::JointDecl>& earlier) {
+    const int k = static_cast<int>(earlier.size()) + 1;
+    const Token& t = in_.peek();
+    const std::string range = k == 1   ? "an earlier joint (joint 1 is the first)"
+                              : k == 2 ? "joint 1"
+                                       : "a joint from 1 to " + std::to_string(k - 1);
+    const std::string why = " (the independent joint that joint " + std::to_string(k) + " follows)";
+    if (t.kind != TokenKind::Number) in_.fail(t, range + " after 'follows'" + why);
+    const double j = in_.next().number;
+    if (j != std::floor(j) || j < 1)
+      throw SourceError(t.loc, "'" + t.text + "' after 'follows', expected " + range + why);
+    if (j >= k)
+      throw SourceError(t.loc, "joint " + t.text + " after 'follows', expected " + range + why);
+    const ast::JointDecl& leader = earlier[static_cast<std::size_t>(j) - 1];
+    if (leader.follows != 0)
+      throw SourceError(t.loc, "joint " + t.text + " after 'follows', itself following joint " +
+                                   std::to_string(leader.follows) + ", expected an independent joint (joint " +
+                                   std::to_string(k) + " may follow joint " + std::to_string(leader.follows) +
+                                   " directly)");
+    return static_cast<int>(j);
   }
 
   // The m of "on m": the base (0) or the body of a joint before joint k.

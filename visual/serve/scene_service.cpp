@@ -26,14 +26,14 @@ SceneService::SceneService(const Scene& scene, ServeSettings settings)
     pipeline_ = std::make_unique<FramePipeline>(scene_, settings_.pipeline);
   }
   if (!scene_.contacts.empty()) contacts_ = std::make_unique<SceneContacts>(scene_);
-  pose_ = Pose::Zero(static_cast<Eigen::Index>(scene_.joints.size()));
+  pose_ = Pose::Zero(static_cast<Eigen::Index>(pose_size(scene_)));
 }
 
 SceneService::~SceneService() = default;
 
 ipc::ServerOffer SceneService::offer(const std::string& token) const {
   ipc::ServerOffer o;
-  for (const Joint& j : scene_.joints) o.joint_units.push_back(joint_unit(j));
+  for (const std::size_t k : pose_joints(scene_)) o.joint_units.push_back(joint_unit(scene_.joints[k]));
   for (const Probe& p : scene_.probes) o.probes.push_back(p.name);
   for (const ContactPair& c : scene_.contacts) o.contacts.push_back(c.name);
   o.token = token;

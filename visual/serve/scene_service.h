@@ -1,6 +1,6 @@
 #pragma once
 // The visualizer's side of a co-simulation, without the transport: what it offers in the
-// handshake (one unit per joint, its probe names, its contact pairs), the answer to each
+// handshake (one unit per independent joint, its probe names, its contact pairs), the answer to each
 // STATE (the probes at those joint values, by the scene's kinematics, and the contact
 // points of the pairs the client asked for, contact_answer.h), the frames due (frame_schedule.h,
 // rendered by frame_pipeline.h) and what it says when a session ends.  `serve` plugs it

@@ -55,11 +55,20 @@ WorkspaceBounds reachable_workspace(const Scene& scene) {
       chain[k] = chain[m] + (m == root[k] ? (t - centre[root[k]]).norm() : t.norm());
     }
     if (joint.type == JointType::Prismatic) {
-      if (joint.limit > 0.0)
+      // A mimic joint travels as far as its leader's limit takes it.
+      const Joint* leader = joint.follows > 0 && static_cast<std::size_t>(joint.follows) < k
+                                ? &scene.joints[static_cast<std::size_t>(joint.follows) - 1]
+                                : nullptr;
+      if (!leader && joint.limit > 0.0)
         chain[k] += joint.limit;
+      else if (leader && (leader->limit > 0.0 || joint.times == 0.0))
+        chain[k] += std::abs(joint.times) * leader->limit + std::abs(joint.plus);
       else
         out.warnings.push_back("joint " + std::to_string(joint.index) +
-                               " is prismatic without a `maximum`: the camera frames it at zero travel "
+                               (leader ? " is prismatic and follows joint " + std::to_string(joint.follows) +
+                                             ", which has no `maximum`"
+                                       : std::string(" is prismatic without a `maximum`")) +
+                               ": the camera frames it at zero travel "
                                "(use --distance and --target for a wider view)");
     }
     const Body& body = scene.bodies[k];

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 
+#include "visual/scene/kinematics.h"
+
 namespace bondsim::visual {
 
 static_assert(std::endian::native == std::endian::little, "the viewer's messages are little-endian");
@@ -65,7 +67,7 @@ std::string encode_scene_description(const Scene& scene, const ViewSetup& setup)
             {"mode", setup.mode == ViewMode::Live ? "live" : "replay"},
             {"system", scene.system_name},
             {"source", scene.source_file},
-            {"joints", scene.joints.size()},
+            {"joints", pose_size(scene)},  // the values of a pose: the independent joints
             {"bodies", bodies},
             {"probes", probes},
             {"contacts", contacts},

@@ -22,6 +22,7 @@
 
 #include "ipc/protocol/handshake.h"
 #include "ipc/tcp/address.h"
+#include "visual/scene/kinematics.h"
 #include "visual/scene/scene_contacts.h"
 #include "visual/view/view_assets.h"
 #include "visual/view/view_frame.h"
@@ -548,16 +549,17 @@ ViewServer::ViewServer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {
 
 std::unique_ptr<ViewServer> ViewServer::live(const Scene& scene, const ViewSetup& setup, ViewServerOptions options) {
   std::unique_ptr<Impl> impl = make_impl(scene, setup, std::move(options));
-  impl->live.q.assign(scene.joints.size(), 0.0);
+  impl->live.q.assign(pose_size(scene), 0.0);
   return std::unique_ptr<ViewServer>(new ViewServer(std::move(impl)));
 }
 
 std::unique_ptr<ViewServer> ViewServer::replay(const Scene& scene, const ViewSetup& setup, Trajectory trajectory,
                                                ViewServerOptions options) {
   if (trajectory.times_s.empty()) throw std::runtime_error("view: the trajectory has no rows");
-  if (trajectory.joint_count() != scene.joints.size())
+  if (trajectory.joint_count() != pose_size(scene))
     throw std::runtime_error("view: the trajectory has " + std::to_string(trajectory.joint_count()) +
-                             " joints, expected the scene's " + std::to_string(scene.joints.size()));
+                             " joints, expected the scene's " + std::to_string(pose_size(scene)) +
+                             " independent joints");
   std::unique_ptr<Impl> impl = make_impl(scene, setup, std::move(options));
   impl->trajectory = std::move(trajectory);
   return std::unique_ptr<ViewServer>(new ViewServer(std::move(impl)));
