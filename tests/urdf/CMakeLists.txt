@@ -22,6 +22,12 @@ urdf_pinocchio_test(tilted_chain --urdf ${fixtures}/tilted_chain.urdf)
 urdf_pinocchio_test(prismatic --urdf ${fixtures}/prismatic.urdf)
 urdf_pinocchio_test(mimic --urdf ${fixtures}/mimic.urdf)
 urdf_pinocchio_test(floating --urdf ${fixtures}/floating.urdf --checks fk,passive,effort,mass)
+# A branching tree with mimic joints (a mirrored finger, a half-rate turn on another
+# branch, a slide following a turn) and the Franka Panda (two fingers on its hand, the
+# second a mimic): the scene's `on m` and `follows`.
+urdf_pinocchio_test(gripper --urdf ${fixtures}/gripper.urdf --checks fk,passive,effort,mass)
+urdf_pinocchio_test(panda --example-robot-data robots/panda_description/urdf/panda.urdf
+  --checks fk,passive,mass)
 urdf_pinocchio_test(ur5 --example-robot-data robots/ur_description/urdf/ur5_robot.urdf
   --checks fk,passive,effort,drive,meshes,mass)
 urdf_pinocchio_test(double_pendulum --example-robot-data robots/double_pendulum_description/urdf/double_pendulum.urdf

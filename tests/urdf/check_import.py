@@ -84,11 +84,10 @@ def random_base(ref, rng):
 
 
 def script_units(ref, q, base=None):
-    """The scene's pose: every script joint (a free base's six, the independent and mimic
-    joints) in degrees or mm."""
-    full = ref.full(q)
+    """The scene's pose: a free base's six values, then the independent joints (the mimic
+    joints follow their leaders in the scene), in degrees or mm."""
     head = [] if base is None else [1000 * base[0], 1000 * base[1], 1000 * base[2]] + list(np.degrees(base[[5, 4, 3]]))
-    return head + [1000 * x if j["type"] == "prismatic" else np.degrees(x) for x, j in zip(full, ref.all)]
+    return head + [1000 * x if j["type"] == "prismatic" else np.degrees(x) for x, j in zip(q, ref.independent)]
 
 
 def main():

@@ -213,14 +213,18 @@ TEST(UrdfErrors, CsvInputsNeedTheirColumns) {
   EXPECT_FALSE(fs::exists(dir.path() / "out")) << "a failed import wrote its folder";
 }
 
-TEST(UrdfErrors, BranchingAtMovableJointsHasNoScene) {
+TEST(UrdfErrors, MimicJointCarryingItsLeaderHasNoScene) {
+  // ja follows jb, which ja's own body carries: no script order puts both leaders and
+  // parents first.
   TempDir dir;
   const std::string b =
       "  <link name=\"b\">\n"
       "    <inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial>\n"
       "  </link>\n";
   write(dir.path() / "r.urdf",
-        robot(b, kJointBaseA + "  <joint name=\"jb\" type=\"continuous\"><parent link=\"base\"/><child link=\"b\"/></joint>\n"));
+        robot(b, "  <joint name=\"ja\" type=\"continuous\"><parent link=\"base\"/><child link=\"a\"/>\n"
+                 "    <mimic joint=\"jb\" multiplier=\"2\"/></joint>\n"
+                 "  <joint name=\"jb\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/></joint>\n"));
   ImportOptions options;
   options.urdf = dir.path() / "r.urdf";
   options.out = dir.path() / "out";
@@ -230,8 +234,8 @@ TEST(UrdfErrors, BranchingAtMovableJointsHasNoScene) {
   } catch (const bondsim::SourceError& err) {
     e = err.what();
   }
-  EXPECT_NE(e.find("r.urdf:12:3: error: joint 'jb' branches off the chain at link 'base' (body 'base', which also "
-                   "carries joint 'ja')"),
+  EXPECT_NE(e.find("r.urdf:10:3: error: mimic joint 'ja' moves its own leader 'jb', expected a leader that is not "
+                   "carried by the joint that follows it"),
             std::string::npos)
       << e;
   EXPECT_FALSE(fs::exists(dir.path() / "out"));
@@ -242,7 +246,7 @@ TEST(UrdfErrors, BranchingAtMovableJointsHasNoScene) {
 // check_import.py.
 TEST(UrdfImport, FixturesWriteModelSceneAndParts) {
   TempDir dir;
-  for (const char* name : {"tilted_chain", "prismatic", "mimic", "floating"}) {
+  for (const char* name : {"tilted_chain", "prismatic", "mimic", "floating", "gripper"}) {
     ImportOptions options;
     options.urdf = fs::path(BONDSIM_URDF_FIXTURES) / (std::string(name) + ".urdf");
     options.out = dir.path() / name;
@@ -256,4 +260,13 @@ TEST(UrdfImport, FixturesWriteModelSceneAndParts) {
   EXPECT_NE(text.find("Part tilted_chain_link3_2 scale 1000;"), std::string::npos) << text;
   EXPECT_NE(text.find("Probe tip tilted_chain#3"), std::string::npos) << text;
   EXPECT_TRUE(fs::is_regular_file(dir.path() / "tilted_chain" / "parts" / "tilted_chain_link3_2.stl"));
+  // The tree's joints name their bodies; the mimic joints follow (check_import.py checks
+  // the frames against Pinocchio).
+  std::ifstream gripper(dir.path() / "gripper" / "gripper.scn");
+  const std::string g((std::istreambuf_iterator<char>(gripper)), std::istreambuf_iterator<char>());
+  EXPECT_NE(g.find(" revolute z on 1 follows 1 times 0.5 plus 11.459155902616466\n"), std::string::npos) << g;
+  EXPECT_NE(g.find(" prismatic y on 2\n"), std::string::npos) << g;
+  EXPECT_NE(g.find(" prismatic y on 2 follows 4 times -1 plus 10\n"), std::string::npos) << g;
+  EXPECT_NE(g.find(" prismatic x on 2 follows 1 times 0.3490658503988659 plus -5\n"), std::string::npos) << g;
+  EXPECT_NE(g.find("  maximum (171.88733853924697 114.59155902616465 40)\n"), std::string::npos) << g;
 }

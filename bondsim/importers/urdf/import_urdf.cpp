@@ -109,7 +109,7 @@ ImportResult import_urdf(const ImportOptions& options) {
     check_columns(options.drive, tree, position_column, true, "drive");
     tables.drive = name + "_drive.csv";
   }
-  const std::string model = model_text(tree, names, scene.chain, scene.probes, source, tables);
+  const std::string model = model_text(tree, names, scene.pose_joints, scene.probes, source, tables);
 
   std::filesystem::create_directories(options.out);
   if (!scene.parts.empty()) std::filesystem::create_directories(options.out / "parts");

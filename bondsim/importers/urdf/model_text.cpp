@@ -133,12 +133,6 @@ std::string model_text(const Tree& tree, const ModelNames& names, const std::vec
   }
   out << "import multibody;\n\n";
 
-  // The scene language has one chain, so a branch at movable joints is refused before
-  // (scene_text.h); every body carries at most one joint at its point b.
-  for (const Body& body : tree.bodies) {
-    if (body.child_joints.size() > 1) throw std::logic_error("model_text: body '" + body.name + "' branches");
-  }
-
   out << "model " << names.model << " {\n";
   out << "  parameter gravity = 9.81;   // m/s^2, along -z of the base frame\n";
   out << "  parameter g = [0; 0; -gravity];\n";
@@ -221,7 +215,7 @@ std::string model_text(const Tree& tree, const ModelNames& names, const std::vec
     const std::string& C = B[b];
     const std::string c = vec(body.com);
     Eigen::Vector3d rho_b = Eigen::Vector3d::Zero();
-    if (body.child_joints.size() == 1) rho_b = tree.joints[body.child_joints[0]].origin.translation() - body.com;
+    if (!body.child_joints.empty()) rho_b = tree.joints[body.child_joints[0]].origin.translation() - body.com;
     out << "  RigidBody " << C << "(m = " << number(body.mass) << ", J = " << mat(body.inertia) << ", g = g,\n"
         << "    rho_a = " << vec(-body.com) << ", rho_b = " << vec(rho_b) << ",\n"
         << "    r0 = o_" << C << " + R_" << C << " * " << c << ", R0 = R_" << C << ",\n"
@@ -288,33 +282,51 @@ std::string model_text(const Tree& tree, const ModelNames& names, const std::vec
     }
   }
 
-  // Bonds of the tree.
+  // Bonds of the tree.  A body's point b (the root's point) is its first child joint's
+  // point a; a body carrying more joints shares that point's velocity and angular
+  // velocity (1-junctions, the joints' forces and moments adding up) with a rigid lever
+  // (BodyPoint) per further joint, from the first joint's point to its own.
   out << "\n  // The tree: parent point -> joint -> child.\n";
   for (std::size_t b = 0; b < tree.bodies.size(); ++b) {
     const Body& body = tree.bodies[b];
     const std::string& P = B[b];
-    if (b == 0) {
-      for (std::size_t c = 0; c < body.child_joints.size(); ++c) {
-        const std::string& jn = J[body.child_joints[c]];
-        if (free_base(tree.joints[body.child_joints[c]])) {
-          // Nothing holds the free base: no force or moment at its point a; the root is unused.
-          const std::string& C = B[tree.joints[body.child_joints[c]].child];
-          out << "  Free " << P << "_end;\n  bond " << P << ".pt -> " << P << "_end.pt;\n  bond " << P << ".pr -> "
-              << P << "_end.pr;\n";
-          out << "  Se " << C << "_no_force[3](e = [0; 0; 0]);\n  Se " << C << "_no_moment[3](e = [0; 0; 0]);\n";
-          out << "  bond " << C << "_no_force -> " << C << ".a_t;\n  bond " << C << "_no_moment -> " << C << ".a_r;\n";
-          continue;
-        }
-        out << "  bond " << P << ".pt -> " << jn << ".a_t;\n  bond " << P << ".pr -> " << jn << ".a_r;\n";
-      }
+    const std::string pt = P + (b == 0 ? ".pt" : ".b_t"), pr = P + (b == 0 ? ".pr" : ".b_r");
+    if (b == 0 && body.child_joints.size() == 1 && free_base(tree.joints[body.child_joints[0]])) {
+      // Nothing holds the free base: no force or moment at its point a; the root is unused.
+      const std::string& C = B[tree.joints[body.child_joints[0]].child];
+      out << "  Free " << P << "_end;\n  bond " << P << ".pt -> " << P << "_end.pt;\n  bond " << P << ".pr -> "
+          << P << "_end.pr;\n";
+      out << "  Se " << C << "_no_force[3](e = [0; 0; 0]);\n  Se " << C << "_no_moment[3](e = [0; 0; 0]);\n";
+      out << "  bond " << C << "_no_force -> " << C << ".a_t;\n  bond " << C << "_no_moment -> " << C << ".a_r;\n";
       continue;
     }
     if (body.child_joints.empty()) {
+      if (b == 0) continue;
       out << "  Free " << P << "_end;\n  bond " << P << ".b_t -> " << P << "_end.pt;\n  bond " << P << ".b_r -> " << P
           << "_end.pr;\n";
-    } else if (body.child_joints.size() == 1) {
+      continue;
+    }
+    if (body.child_joints.size() == 1) {
       const std::string& jn = J[body.child_joints[0]];
-      out << "  bond " << P << ".b_t -> " << jn << ".a_t;\n  bond " << P << ".b_r -> " << jn << ".a_r;\n";
+      out << "  bond " << pt << " -> " << jn << ".a_t;\n  bond " << pr << " -> " << jn << ".a_r;\n";
+      continue;
+    }
+    out << "  1 " << P << "_point_t[3];\n  1 " << P << "_point_r[3];\n";
+    out << "  bond " << pt << " -> " << P << "_point_t;\n  bond " << pr << " -> " << P << "_point_r;\n";
+    const Eigen::Vector3d first = tree.joints[body.child_joints[0]].origin.translation();
+    for (std::size_t c = 0; c < body.child_joints.size(); ++c) {
+      const std::size_t k = body.child_joints[c];
+      const std::string& jn = J[k];
+      if (c == 0) {
+        out << "  bond " << P << "_point_t -> " << jn << ".a_t;\n  bond " << P << "_point_r -> " << jn << ".a_r;\n";
+        continue;
+      }
+      const std::string lever = P + "_to_" + jn;
+      out << "  BodyPoint " << lever << "(s = " << vec(tree.joints[k].origin.translation() - first)
+          << (b == 0 ? "" : ", R = " + P + ".R") << ");\n";
+      out << "  bond " << P << "_point_t -> " << lever << ".p_t;\n  bond " << P << "_point_r -> " << lever
+          << ".p_r;\n";
+      out << "  bond " << lever << ".q_t -> " << jn << ".a_t;\n  bond " << lever << ".q_r -> " << jn << ".a_r;\n";
     }
   }
   for (std::size_t k = 0; k < tree.joints.size(); ++k) {

@@ -3,7 +3,8 @@
 // models/lib/multibody.bgm (docs/urdf.md documents the interface):
 //   - one RigidBody per moving body (frame axes: its URDF link frame; origin: its centre
 //     of mass), a FixedBody for the root; RevoluteJoint / PrismaticJoint per movable
-//     joint, its axis in the parent's body frame;
+//     joint, its axis in the parent's body frame; a body carrying several joints has the
+//     first at its point b and the others at BodyPoint levers from it (1-junctions);
 //   - per independent joint i: parameters q<i>_0, v<i>_0, tau<i>, damping<i>,
 //     friction<i>; outputs q<i>_rad (q<i>_m), v<i>_radps (v<i>_mps), tau<i>_Nm (tau<i>_N);
 //     the joint's effort is tau<i> - damping<i> qd - friction<i> qd / sqrt(qd^2 +

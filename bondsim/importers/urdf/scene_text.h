@@ -8,14 +8,14 @@
 //
 // A script joint turns about x, y or z of its frame: a joint whose axis is not +x, +y or
 // +z gets a frame turned so that its +z is the axis (the rotation goes into the joint's
-// offset and the inverse into the placement of the body's geometry).  The language
-// describes a serial chain (joint k moves everything after it), so a tree that branches
-// at movable joints has no script: a SourceError at the joint that leaves the chain.
-// A floating joint (a free base) is six script joints: slides along x, y, z, then turns
-// about z, y, x (yaw, pitch, roll: R = Rz Ry Rx), which the model sends.
-// The script's joints are the chain's movable joints from the root: the independent
-// ones and, where the URDF has them, its mimic joints (the model sends their values,
-// which follow the leader; the language has no joint that follows another).
+// offset and the inverse into the placement of the body's geometry).  The script's
+// joints are the tree's movable joints in URDF order, except that a joint comes after
+// the joint that moves its parent body and a mimic joint after its leader; a joint that
+// does not hang on the body of the joint before it gets `on m`, a mimic joint
+// `follows j times A plus B` (A and B converted to degrees and mm), so the pose holds the
+// independent joints only.  A mimic joint carrying its own leader has no script: a
+// SourceError at it.  A floating joint (a free base) is six script joints: slides along
+// x, y, z, then turns about z, y, x (yaw, pitch, roll: R = Rz Ry Rx), which the model sends.
 
 #include <filesystem>
 #include <string>
@@ -36,7 +36,9 @@ struct Scene {
   std::string text;
   std::vector<ScenePart> parts;
   std::vector<std::string> probes;  // in script order
-  std::vector<std::size_t> chain;   // script joint k -> Tree::joints[chain[k-1]]
+  // The joints the pose holds values for, in script order (Tree::joints indices): the
+  // independent joints and a floating joint (six values).
+  std::vector<std::size_t> pose_joints;
 };
 
 // Reads every visual mesh (geometry::read_mesh; a MeshFileError becomes a SourceError at
