@@ -268,5 +268,6 @@ TEST(UrdfImport, FixturesWriteModelSceneAndParts) {
   EXPECT_NE(g.find(" prismatic y on 2\n"), std::string::npos) << g;
   EXPECT_NE(g.find(" prismatic y on 2 follows 4 times -1 plus 10\n"), std::string::npos) << g;
   EXPECT_NE(g.find(" prismatic x on 2 follows 1 times 0.3490658503988659 plus -5\n"), std::string::npos) << g;
-  EXPECT_NE(g.find("  maximum (171.88733853924697 114.59155902616465 40)\n"), std::string::npos) << g;
+  EXPECT_NE(g.find(" revolute x on 0\n"), std::string::npos) << g;
+  EXPECT_NE(g.find("  maximum (171.88733853924697 114.59155902616465 40 114.59155902616465)\n"), std::string::npos) << g;
 }
