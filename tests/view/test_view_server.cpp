@@ -10,6 +10,7 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -247,4 +248,44 @@ TEST_F(ViewServerSockets, ReplayAnswersTheTimeAsked) {
   b.ws.read(buf, ec);
   EXPECT_EQ(ec, websocket::error::closed);
   EXPECT_EQ(b.ws.reason().code, websocket::close_code::policy_error);
+}
+
+TEST_F(ViewServerSockets, ReplayOfAMimicSceneTakesTheIndependentJoints) {
+  // Joint 2 follows joint 1 at twice its angle: the trajectory has one column, the pose
+  // message one joint value, and body 2's frame turns by 2 q1 about z on top of body 1's.
+  const fs::path script = assets / "mimic.scn";
+  std::ofstream(script) << "Robot M\n  Joint 1 revolute z\n  Joint 2 (shift x 100) revolute z follows 1 times 2\n;\n";
+  const bv::Scene mimic = bv::load_scene(script);
+  bv::Trajectory two;
+  two.times_s = {0.0, 1.0};
+  two.values = {{0.0, 0.0}, {1.0, 2.0}};
+  bv::ViewSetup setup;
+  setup.mode = bv::ViewMode::Replay;
+  setup.t_end = 1.0;
+  EXPECT_THROW(bv::ViewServer::replay(mimic, setup, two, options()), std::runtime_error);
+  bv::Trajectory tr;
+  tr.times_s = {0.0, 1.0};
+  tr.values = {{0.0}, {1.0}};
+  const auto server = bv::ViewServer::replay(mimic, setup, tr, options());
+  Browser b(io, server->port());
+  const nlohmann::json d = nlohmann::json::parse(b.next());
+  EXPECT_EQ(d["joints"], 1);
+  b.next();  // geometry
+  b.ws.text(true);
+  b.ws.write(net::buffer(std::string(R"({"t": 0.5})")));
+  const std::string pose = b.next();
+  std::uint32_t joints = 0;
+  std::memcpy(&joints, pose.data() + 12, 4);
+  EXPECT_EQ(joints, 1u);
+  double q1 = 0;
+  std::memcpy(&q1, pose.data() + bv::kPoseHeaderBytes, 8);
+  EXPECT_DOUBLE_EQ(q1, 0.5);
+  // Body 2's frame (column-major 3x4 floats after the joint value and body 0, 1): its
+  // rotation is Rz(3 q1) in the model frame; the viewer frame is the identity here.
+  float m[12];
+  std::memcpy(m, pose.data() + bv::kPoseHeaderBytes + 8 + 2 * 48, sizeof m);
+  EXPECT_NEAR(m[0], std::cos(1.5), 1e-6);
+  EXPECT_NEAR(m[1], std::sin(1.5), 1e-6);
+  EXPECT_NEAR(m[9], 100 * std::cos(0.5), 1e-4);
+  EXPECT_NEAR(m[10], 100 * std::sin(0.5), 1e-4);
 }
