@@ -122,7 +122,7 @@ bool IdaIntegrator::stop_requested() const {
   return options_.stop_request && options_.stop_request->load(std::memory_order_relaxed) != 0;
 }
 
-bool IdaIntegrator::restart(double t, double tout1, const HeldSignals& held, double first_step) {
+bool IdaIntegrator::restart(double t, double tout1, const HeldSignals& held) {
   const Holding holding(*this, held);
   void* mem = mem_.get();
   last_error_.clear();
@@ -157,7 +157,6 @@ bool IdaIntegrator::restart(double t, double tout1, const HeldSignals& held, dou
   } else {
     check(IDAReInit(mem, t, y_.get(), yp_.get()), "IDAReInit");
   }
-  check(IDASetInitStep(mem, first_step), "initial step");
   // IDAReInit zeroes IDA's own counters; the linear solver's (Jacobian evaluations) are
   // zeroed when IDACalcIC next initialises it, so their baseline is 0.
   baseline_ = read_counters();
@@ -289,28 +288,6 @@ double IdaIntegrator::last_step() const {
   double h = 0.0;
   IDAGetLastStep(mem_.get(), &h);
   return h;
-}
-
-double IdaIntegrator::first_order_step(double fraction) {
-  const std::size_t n = model_.size();
-  void* mem = mem_.get();
-  int order = 0;
-  double tn = 0.0;
-  if (!initialised_ || n == 0 || IDAGetLastOrder(mem, &order) < 0 || order < 2) return 0.0;
-  IDAGetCurrentTime(mem, &tn);
-  if (!dky_) dky_.reset(N_VClone(y_.get()));
-  VectorHandle ewt(N_VClone(y_.get()));
-  if (!ewt || IDAGetDky(mem, tn, 2, dky_.get()) < 0 || IDAGetErrWeights(mem, ewt.get()) < 0) return 0.0;
-  const double* d2 = N_VGetArrayPointer(dky_.get());
-  const double* w = N_VGetArrayPointer(ewt.get());
-  const double* id = N_VGetArrayPointer(id_.get());
-  // IDA's error norm: weighted RMS over the unknowns its error test covers.
-  double sum = 0.0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (!(options_.suppress_algebraic && id[i] == 0.0)) sum += (d2[i] * w[i]) * (d2[i] * w[i]);
-  const double norm = std::sqrt(sum / static_cast<double>(n));
-  if (!(norm > 0.0) || !std::isfinite(norm)) return 0.0;
-  return std::sqrt(2.0 * fraction / norm);
 }
 
 std::vector<std::size_t> IdaIntegrator::largest_errors(std::size_t count) {

@@ -35,10 +35,8 @@ class IdaIntegrator {
 
   // (Re)starts at t from y, yp (y's differential part is kept, the rest is computed).
   // tout1 is the next time the caller wants: it only sets the scale of IC's step.
-  // first_step > 0 is the size of the first step after it (0: IDA's own choice,
-  // 0.5 / |y'| at most, which with a tight rtol is many orders below the motion's).
   // Returns false with last_error() on failure.
-  bool restart(double t, double tout1, const HeldSignals& held, double first_step = 0.0);
+  bool restart(double t, double tout1, const HeldSignals& held);
 
   // IDASolve(..., IDA_NORMAL): y, yp at tret (= tout, or a root before it).
   int advance(double tout, double& tret, const HeldSignals& held);
@@ -53,10 +51,6 @@ class IdaIntegrator {
   void add_counters(RunStats& stats);  // counters since the last restart, then rebaseline
   // The size of the last step taken.
   double last_step() const;
-  // The step h whose first-order local error, h^2 / 2 |y''| in IDA's error norm (y'' of
-  // the last step's interpolant), is `fraction` of the tolerance; 0 if the last step was
-  // of order 1 (no y'') or y'' is 0.
-  double first_order_step(double fraction);
   // Unknowns ordered by their share of the last step's local error estimate (weighted
   // as IDA's error test weighs them), the largest first, at most `count` of them.
   std::vector<std::size_t> largest_errors(std::size_t count);

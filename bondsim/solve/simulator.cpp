@@ -24,13 +24,6 @@ std::string fmt(double v) {
   return buf;
 }
 
-// An input change per exchange up to this part of (1 + |value|) counts as continuous.
-constexpr double kContinuousInputChange = 1e-3;
-// The first step after such an exchange is of order 1: it may commit this part of the
-// tolerance (a free fall's position is quadratic in t, which order 1 does not
-// integrate exactly, and every restart adds its first step's error).
-constexpr double kFirstStepError = 1e-3;
-
 // Why a restart failed, as an exception inside the run loop.
 struct RunFailure {
   std::string message;
@@ -57,7 +50,6 @@ struct Simulator::Impl {
   StepPolynomial poly;                    // the last step's interpolant
   std::vector<double> ybuf, ypbuf;        // interpolated unknowns at a sample
   std::vector<double> y_ahead;            // the state a moment ahead (settled_truth)
-  std::vector<double> inputs_before;      // the inputs before an exchange
   bool full_state = false;                // some observer reads Sample::y / yp
 
   Impl(const dae::CompiledDae& m, SolverOptions o)
@@ -260,21 +252,11 @@ struct Simulator::Impl {
   // `may_turn_back` false they keep their modes whatever the motion: the restart after an
   // exchange at the event, whose modes handle_roots has settled already (the exchange
   // moves the held contact points, which says nothing about the crossing's direction).
-  //
-  // first_step > 0 (after inputs that changed continuously) is the first step's size,
-  // kept only while no mode changes here: a mode that switches (or a relation settled
-  // off its boundary) starts IDA from its own step as any event does.
-  void restart(double t, double tout1, bool initial, std::vector<bool> exempt, bool may_turn_back = true,
-               double first_step = 0.0) {
+  void restart(double t, double tout1, bool initial, std::vector<bool> exempt, bool may_turn_back = true) {
     std::string flipping;  // the relations the last iteration switched
     const std::vector<bool> crossed = exempt;
-    if (!initial) {
-      const std::vector<double> held_modes = modes;
-      settle_off_boundary(t, exempt);
-      if (modes != held_modes) first_step = 0.0;
-    }
+    if (!initial) settle_off_boundary(t, exempt);
     for (int iteration = 0;; ++iteration) {
-      if (iteration > 0) first_step = 0.0;  // the last iteration switched a mode
       if (iteration > opt.max_event_iterations)
         throw RunFailure{"event iteration did not settle at t = " + fmt(t) + " s: " + flipping +
                          " keep switching (no mode is consistent with the motion)"};
@@ -283,7 +265,7 @@ struct Simulator::Impl {
         // IDACalcIC only takes the scale of its trial step from tout1; it must not be t.
         if (!(tout1 - t > 1e-3 * opt.output_interval)) tout1 = t + opt.output_interval;
         ida->clear_nonfinite();
-        if (ida->restart(t, tout1, held(), first_step))
+        if (ida->restart(t, tout1, held()))
           ++stats.restarts;
         else
           throw RunFailure{nonfinite_text() + "no consistent initial values at t = " + fmt(t) +
@@ -417,19 +399,6 @@ struct Simulator::Impl {
     return changed;
   }
 
-  // Whether every input moved by at most a small part of its size since `before` (and
-  // none became or stopped being finite): the held points of a tracked manifold between
-  // two exchanges.  A new point in the manifold, a renumbered or idled slot (its depth
-  // jumps to -1 m), a new contact normal: not continuous.
-  bool inputs_moved_continuously(const std::vector<double>& before) const {
-    for (std::size_t i = 0; i < inputs.size(); ++i) {
-      const double a = before[i], b = inputs[i];
-      if (std::isfinite(a) != std::isfinite(b)) return false;
-      if (std::isfinite(a) && !(std::fabs(b - a) <= kContinuousInputChange * (1.0 + std::fabs(a)))) return false;
-    }
-    return true;
-  }
-
   // Returns true if the inputs changed (received or held).  yy/yyp must hold every
   // unknown the sends and the holds read.
   bool do_exchange(double t, const double* yy, const double* yyp) {
@@ -560,7 +529,6 @@ struct Simulator::Impl {
           const double te = std::min(to, tx);
           if (!OutputClock::inside_step(te, limit, root)) break;
           bool changed = false;
-          inputs_before = inputs;
           if (te == tx) {
             if (has_holds())
               poly.eval_all(te, ybuf.data(), ypbuf.data());
@@ -576,16 +544,9 @@ struct Simulator::Impl {
           t = te;
           if (stop_requested()) break;
           if (changed && !clock.outputs_done()) {
-            // Inputs that moved continuously change the equations' solution only
-            // smoothly: IDA goes on from the step it had (not past the next exchange,
-            // and no larger than an order-1 step accurate to kFirstStepError), instead
-            // of ramping up again from 0.5 / |y'| over ~17 doublings.
-            const double first_step = inputs_moved_continuously(inputs_before)
-                                          ? std::min({ida->last_step(), clock.next_exchange() - te, ida->first_order_step(kFirstStepError)})
-                                          : 0.0;
             poly.eval_all(te, y(), yp());
             ida->add_counters(stats);
-            restart(te, clock.next_output(), false, {}, true, first_step > 0.0 ? first_step : 0.0);
+            restart(te, clock.next_output(), false, {});
             restarted = true;
             break;
           }
