@@ -6,10 +6,11 @@
 #include <cstring>
 #include <cmath>
 #include <limits>
+#include <algorithm>
 #include <random>
-#include <thread>
 
 #include "bondsim/sinks/csv_sink.h"
+#include "tests/engine/file_events.h"
 #include "tests/engine/process.h"
 
 using bondsim::sinks::CsvSink;
@@ -53,12 +54,13 @@ TEST(CsvSink, WritesHeaderAndRowsAndFlushesWhileRunning) {
     s.t = 0.25 * i;
     sink.sample(s);
   }
-  // The background writer puts the rows on disk within its interval, without end().
+  // The background writer puts the rows on disk by itself, without end(): wait until
+  // the header and three rows are there, then they must be exactly these.
   std::string text;
-  for (int tries = 0; tries < 200 && text.size() < 40; ++tries) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    text = slurp(file);
-  }
+  ASSERT_TRUE(wait_for_file(file, [&](const std::string& now) {
+    text = now;
+    return std::count(now.begin(), now.end(), '\n') >= 4;
+  })) << "the rows never reached the file; it holds '" << text << "'";
   EXPECT_EQ(text, "t_s,x_m,v_mps\n0,1.5,-2\n0.25,1.5,-2\n0.5,1.5,-2\n");
   s.t = 0.75;
   sink.sample(s);

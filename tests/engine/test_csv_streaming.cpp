@@ -5,6 +5,7 @@
 #include <cctype>
 #include <charconv>
 
+#include "tests/engine/file_events.h"
 #include "tests/engine/process.h"
 
 using namespace bondsim::test;
@@ -14,8 +15,11 @@ namespace {
 const std::string kExe = BONDSIM_EXE;
 const std::string kModel = std::string(BONDSIM_ENGINE_MODELS) + "/msd_forced.bgm";
 
-// A run long enough never to finish by itself, with rows at a high rate.
+// A run long enough never to finish by itself, with rows at a high rate.  A file left
+// under the name (scratch_dir() is per process id, and ids come round again on a busy
+// machine) is removed first, so the waits below see only this run's rows.
 Child start_long_run(const std::filesystem::path& csv, const std::string& tag) {
+  std::filesystem::remove(csv);
   return spawn({kExe, "run", kModel, "--t-end", "1e7", "--output-interval", "1e-4", "--out",
                 csv.string()},
                tag);
@@ -23,13 +27,9 @@ Child start_long_run(const std::filesystem::path& csv, const std::string& tag) {
 
 // Waits until the file holds at least `rows` newline characters.
 void wait_for_rows(const std::filesystem::path& csv, std::size_t rows) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (std::chrono::steady_clock::now() < deadline) {
-    const std::string s = slurp(csv);
-    if (static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')) >= rows) return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  FAIL() << "no rows appeared in " << csv;
+  ASSERT_TRUE(wait_for_file(csv, [&](const std::string& s) {
+    return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')) >= rows;
+  })) << "fewer than " << rows << " rows ever appeared in " << csv;
 }
 
 // Every line ends with a newline, has 4 fields, each a number that reads back whole.

@@ -3,13 +3,20 @@
 // failure.  The kill case is tested by a child process killed while it writes.
 
 #include <gtest/gtest.h>
+#include <poll.h>
 #include <signal.h>
+#include <sys/inotify.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
+#include <string>
 
 #include "visual/image/atomic_file.h"
 
@@ -82,11 +89,39 @@ TEST_F(AtomicFile, FailedRenameKeepsTheOldTargetAndRemovesTheTemporary) {
   EXPECT_EQ(entries(), 1u);  // no temporary left beside it
 }
 
+namespace {
+
+// Reads inotify events from fd until one satisfies want(name, mask); false if `limit`
+// passes first (a guard against a hang, far above what a passing run waits).
+bool wait_for_event(int fd, const std::function<bool(const std::string&, std::uint32_t)>& want,
+                    std::chrono::seconds limit = std::chrono::seconds(120)) {
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  alignas(inotify_event) char buffer[4096];
+  for (;;) {
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    pollfd p{fd, POLLIN, 0};
+    if (left.count() <= 0 || ::poll(&p, 1, static_cast<int>(left.count())) <= 0) return false;
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    for (ssize_t at = 0; at < n;) {
+      const auto* e = reinterpret_cast<const inotify_event*>(buffer + at);
+      if (want(e->len > 0 ? std::string(e->name) : std::string(), e->mask)) return true;
+      at += static_cast<ssize_t>(sizeof(inotify_event) + e->len);
+    }
+  }
+}
+
+}  // namespace
+
 TEST_F(AtomicFile, AProcessKilledWhileWritingNeverLeavesAPartialFinalFile) {
   // The child writes large files in a loop under the same name; it is killed at an
   // arbitrary moment.  Whatever is under the final name must be one complete file.
   const fs::path target = dir_ / "big.png";
   const std::size_t size = 8u << 20;
+  // Watched before the child starts, so none of its renames and writes is missed.
+  const int events = ::inotify_init1(IN_CLOEXEC);
+  ASSERT_GE(events, 0);
+  ASSERT_GE(::inotify_add_watch(events, dir_.c_str(), IN_MOVED_TO | IN_MODIFY), 0);
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
@@ -100,13 +135,20 @@ TEST_F(AtomicFile, AProcessKilledWhileWritingNeverLeavesAPartialFinalFile) {
       }
     }
   }
-  // Wait until at least one file is complete, then kill mid-way through a later one.
-  // (Up to 30 s for the first file: a loaded machine or a sanitizer build is slow.)
-  for (int i = 0; i < 30000 && !fs::exists(target); ++i) ::usleep(1000);
-  ::usleep(20000);
+  // Kill once one file is complete (renamed to the final name) and a later one is being
+  // written (its temporary has grown), whenever that is on a loaded machine.
+  const bool renamed = wait_for_event(events, [](const std::string& name, std::uint32_t mask) {
+    return (mask & IN_MOVED_TO) && name == "big.png";
+  });
+  const bool writing = renamed && wait_for_event(events, [](const std::string& name, std::uint32_t mask) {
+                         return (mask & IN_MODIFY) && name.rfind(".big.png.tmp-", 0) == 0;
+                       });
   ::kill(child, SIGKILL);
+  ::close(events);
   int status = 0;
   ::waitpid(child, &status, 0);
+  ASSERT_TRUE(renamed) << "no file was ever completed under the final name";
+  ASSERT_TRUE(writing) << "no later file was ever written";
   ASSERT_TRUE(WIFSIGNALED(status)) << "the writer stopped by itself";
   ASSERT_TRUE(fs::exists(target));
   const std::vector<std::uint8_t> data = read(target);
