@@ -19,9 +19,7 @@
 #include <cstring>
 #include <algorithm>
 #include <array>
-#include <map>
 #include <string>
-#include <tuple>
 
 #include "geometry/mass/mesh_mass_properties.h"
 #include "geometry/topology/mesh_topology.h"
@@ -41,24 +39,48 @@ float f32_at(const std::uint8_t* p) {
   return f;
 }
 
-bondsim::geometry::TriangleSoup soup_of(const std::uint8_t* data, std::size_t size) {
+// Welds corners equal bit for bit into one vertex, numbered in order of first use (as
+// the mesh reader does).  This is the harness's own set-up, not code under test, so it is
+// left out of the coverage instrumentation and uses an open-addressing table instead of a
+// std::map: the map's instrumented tree walks took 40% of an execution and their branch
+// counts fed the fuzzer features of no interest.
+constexpr std::size_t kTableSize = 4096;  // a power of two, over twice the 3 * kMaxTriangles corners
+static_assert(kTableSize >= 2 * 3 * kMaxTriangles && (kTableSize & (kTableSize - 1)) == 0);
+
+struct WeldSlot {
+  std::uint32_t bits[3];
+  std::uint32_t vertex;
+  std::uint32_t generation;  // the slot is in use for the input of this number only
+};
+
+__attribute__((no_sanitize("coverage"))) bondsim::geometry::TriangleSoup soup_of(const std::uint8_t* data,
+                                                                                 std::size_t size) {
+  static std::array<WeldSlot, kTableSize> table{};
+  static std::uint32_t generation = 0;
+  if (++generation == 0) {  // wrapped: every slot's stamp could match again
+    table.fill({});
+    generation = 1;
+  }
   bondsim::geometry::TriangleSoup soup;
   soup.source = "fuzz.stl";
-  std::map<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>, std::uint32_t> index;
   const std::size_t body = size >= 84 ? 84 : 0;
   for (std::size_t at = body; at + 50 <= size; at += 50) {
     std::array<std::uint32_t, 3> tri{};
-    for (int c = 0; c < 3; ++c) {
+    for (std::size_t c = 0; c < 3; ++c) {
       const std::uint8_t* p = data + at + 12 + 12 * c;
       std::uint32_t bits[3];
       std::memcpy(bits, p, 12);
-      const auto key = std::make_tuple(bits[0], bits[1], bits[2]);
-      auto it = index.find(key);
-      if (it == index.end()) {
-        it = index.emplace(key, static_cast<std::uint32_t>(soup.positions.size())).first;
+      std::uint32_t h = bits[0] * 0x9E3779B1u ^ bits[1] * 0x85EBCA77u ^ bits[2] * 0xC2B2AE3Du;
+      h ^= h >> 15;
+      std::size_t slot = h & (kTableSize - 1);
+      while (table[slot].generation == generation &&
+             (table[slot].bits[0] != bits[0] || table[slot].bits[1] != bits[1] || table[slot].bits[2] != bits[2]))
+        slot = (slot + 1) & (kTableSize - 1);
+      if (table[slot].generation != generation) {
+        table[slot] = {{bits[0], bits[1], bits[2]}, static_cast<std::uint32_t>(soup.positions.size()), generation};
         soup.positions.emplace_back(f32_at(p), f32_at(p + 4), f32_at(p + 8));
       }
-      tri[static_cast<std::size_t>(c)] = it->second;
+      tri[c] = table[slot].vertex;
     }
     soup.triangles.push_back(tri);
   }
