@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cstring>
 #include <mutex>
 
@@ -24,7 +25,11 @@ Slot g_slots[kSlots];
 std::mutex g_slots_mutex;  // serialises registration; the handler does not take it
 static_assert(std::atomic<int>::is_always_lock_free);
 
+// errno is kept for the code the signal interrupted: the handler returns before the
+// re-raised signal (blocked while it runs) ends the process, and unlink() of a path
+// already gone sets it (ThreadSanitizer reports a handler that changes it).
 extern "C" void unlink_and_die(int sig) {
+  const int saved_errno = errno;
   for (auto& slot : g_slots) {
     if (slot.used.load(std::memory_order_acquire) == 0) continue;
     for (auto& p : slot.paths) {
@@ -33,6 +38,7 @@ extern "C" void unlink_and_die(int sig) {
   }
   ::signal(sig, SIG_DFL);
   ::raise(sig);
+  errno = saved_errno;
 }
 
 void install_handlers_once() {
