@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The soak test of `bondsim-visual serve --persist` (bench/soak/soak.cpp): 1000 sessions
-# per transport by default (2000 in all), every 10th client SIGKILLed mid-run, garbage
-# clients between; a few minutes on two loaded cores.
+# The soak test of `bondsim-visual serve --persist` (bench/soak/soak.cpp): 2000 sessions
+# per transport by default (4000 in all), every 10th client SIGKILLed mid-run, garbage
+# clients between; under 10 s on two loaded cores (docs/cosimulation.md, Soak).
 #   bench/soak/run.sh [BUILD_DIR] [serve_soak options, e.g. --sessions 200]
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)

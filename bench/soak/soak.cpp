@@ -14,7 +14,7 @@
 // differ, memory grew by more than --rss-slack-kib, serve did not exit 0 or left a file.
 // The last session is always a good one (N is at least 110).
 //
-//   bench/soak/run.sh [--sessions 1000]
+//   bench/soak/run.sh [--sessions 2000]
 
 #include <fcntl.h>
 #include <signal.h>
@@ -251,11 +251,11 @@ Result soak(const std::string& visual, const std::string& script, bool tcp, std:
 int main(int argc, char** argv) {
   CLI::App app{"soak test of bondsim-visual serve --persist (docs/cosimulation.md, Soak)"};
   std::string visual, script, log_dir = fs::temp_directory_path().string();
-  std::size_t sessions = 1000;
+  std::size_t sessions = 2000;
   long rss_slack_kib = 1024;
   app.add_option("--visual", visual, "the bondsim-visual executable")->required();
   app.add_option("--script", script, "the scene script served")->required();
-  app.add_option("--sessions", sessions, "client sessions per transport (default 1000)")
+  app.add_option("--sessions", sessions, "client sessions per transport (default 2000)")
       ->check(CLI::Range(std::size_t{110}, std::size_t{1000000}));
   app.add_option("--rss-slack-kib", rss_slack_kib, "allowed growth of VmRSS from session 100 to the end (1024)");
   app.add_option("--log-dir", log_dir, "where serve's stderr goes (default: the temp folder)");
