@@ -34,7 +34,7 @@ struct RunArgs {
   std::string error_test = "states";
   std::string newton_rate = "step";
   std::string klu_pivots = "first";
-  std::string projection = "on";
+  std::string projection = "off";
   bool stop_at_outputs = false;
   long max_steps = solve::SolverOptions{}.max_steps;
   CosimArgs cosim;
@@ -129,7 +129,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"first", "every"}));
   sub->add_option("--projection", a->projection,
                   "after every step, put the states back onto the constraints and invariants (on), "
-                  "or only at the start and restarts (off)")
+                  "or only at the start and restarts (off, the default)")
       ->check(CLI::IsMember({"on", "off"}));
   sub->add_flag("--stop-at-outputs", a->stop_at_outputs,
                "end an IDA step at every row, so rows satisfy the equations to the Newton "

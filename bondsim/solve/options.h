@@ -40,9 +40,11 @@ struct SolverOptions {
   bool stop_at_outputs = false;
   // After every accepted step, move the states back onto the constraints index
   // reduction left and the model's invariants (step_projection.h): their drift then
-  // stays at the step's local error instead of growing with time.  `--projection off`
-  // leaves them to drift between restarts.
-  bool project_steps = true;
+  // stays at the step's local error instead of growing with time.  Off by default: the
+  // corrections move the states by up to atol at step ends, and the algebraic efforts of
+  // a kinematic drive read from der(v) then erred by 2.7e-6-8.5e-6 of their peak against
+  // Pinocchio's RNEA (3.6e-8 without; tests/urdf).  `--projection on`.
+  bool project_steps = false;
   int max_event_iterations = 20;
   long max_steps_per_output = 200000;
   // Budget of accepted IDA steps for the whole run (0: none).  In one-step mode IDA's

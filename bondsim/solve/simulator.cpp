@@ -140,14 +140,6 @@ struct Simulator::Impl {
     return now;
   }
 
-  // The relations' root functions at the current point.
-  std::vector<double> root_values(double t) {
-    root_workspace.run(at(t));
-    std::vector<double> g(root_workspace.roots());
-    for (std::size_t k = 0; k < g.size(); ++k) g[k] = root_workspace.root(k);
-    return g;
-  }
-
   std::string equation_text(std::size_t row) const {
     const auto& e = model.dae().equations[row];
     return location_prefix(e.where) + "equation of " + e.origin;
@@ -234,19 +226,6 @@ struct Simulator::Impl {
     }
   }
 
-  // Before IDACalcIC: a relation clearly off its boundary (|g| > atol) whose mode
-  // disagrees with it takes its value.  New inputs make such modes: an exchange that
-  // renumbers the manifold's slots or lets one fall idle (its depth jumps to -1 m) leaves
-  // the old point's mode on the slot, and a contact held "touching" at -1 m put 1e6 N
-  // into IDACalcIC's start values (its line search failed).  The event iteration after
-  // IDACalcIC would switch them anyway; on their boundary the motion decides there.
-  void settle_off_boundary(double t, const std::vector<bool>& exempt) {
-    if (modes.empty()) return;
-    const std::vector<double> g = root_values(t), now = truth(t);
-    for (std::size_t k = 0; k < modes.size(); ++k)
-      if ((exempt.empty() || !exempt[k]) && std::fabs(g[k]) > opt.atol) modes[k] = now[k];
-  }
-
   // Consistent restart at t: projection, IDACalcIC, then event iteration until the
   // modes agree with the relations they hold.  Those in `exempt` were just set from the
   // direction of their crossing and are left alone (at their root they read either
@@ -259,7 +238,6 @@ struct Simulator::Impl {
   void restart(double t, double tout1, bool initial, std::vector<bool> exempt, bool may_turn_back = true) {
     std::string flipping;  // the relations the last iteration switched
     const std::vector<bool> crossed = exempt;
-    if (!initial) settle_off_boundary(t, exempt);
     for (int iteration = 0;; ++iteration) {
       if (iteration > opt.max_event_iterations)
         throw RunFailure{"event iteration did not settle at t = " + fmt(t) + " s: " + flipping +

@@ -31,7 +31,7 @@ const std::string kCornersModel = ct::project_path("tests/cosim/models/tilting_d
 TEST(CosimTiltingDeck, LandsAndSlidesAsTheCornerModel) {
   ct::TempDir d;
   auto gp = ct::start_bondsim(d, "geometry",
-                              {"run", kDeckModel, "--with-visual", kDeckScript, "--t-end", "0.2", "--out", d / "g.csv"});
+                              {"run", kDeckModel, "--with-visual", kDeckScript, "--t-end", "0.2", "--klu-pivots", "every", "--out", d / "g.csv"});
   auto cp = ct::start_bondsim(d, "corners", {"run", kCornersModel, "--t-end", "0.2", "--out", d / "c.csv"});
   ASSERT_EQ(gp->exit_code(), 0) << gp->err();
   ASSERT_EQ(cp->exit_code(), 0) << cp->err();

@@ -109,7 +109,7 @@ struct MultibodyRun {
 // `model`: relative to the project root (e.g. "models/impact_pendulum.bgm").
 // `t_end` < 0: the model's own; otherwise a shorter run with the same defaults.
 inline MultibodyRun run_multibody_model(const std::string& model, const graph::LoadOptions& options = {},
-                                        double t_end = -1.0) {
+                                        double t_end = -1.0, bool project_steps = false) {
   multibody::register_multibody_builtins(graph::builtin_registry());
   const graph::LoadedModel lm = graph::load_model(project_path(model), options);
   const dae::CompiledDae compiled(dae::analyse(lm.system));
@@ -120,6 +120,7 @@ inline MultibodyRun run_multibody_model(const std::string& model, const graph::L
   opt.rtol = d.rtol.value_or(1e-6);
   opt.atol = d.atol.value_or(1e-8);
   if (d.max_step) opt.max_step = d.max_step;
+  opt.project_steps = project_steps;
   solve::Simulator sim(compiled, opt);
   MultibodyRecorder rec(compiled);
   sim.add_observer(rec);

@@ -20,7 +20,7 @@ namespace {
 
 // One run per test process (gtest_discover_tests runs each test in its own process).
 const bt::MultibodyRun& irb_run() {
-  static const bt::MultibodyRun run = bt::run_multibody_model("models/abb_irb1600.bgm");
+  static const bt::MultibodyRun run = bt::run_multibody_model("models/abb_irb1600.bgm", {}, -1.0, /*project_steps=*/true);
   return run;
 }
 
