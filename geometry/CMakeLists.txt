@@ -23,7 +23,6 @@ add_library(bondsim_geometry_collision
   collision/convex_penetration.cpp
   collision/point_depth.cpp
   collision/mesh_box_contact.cpp
-  collision/mesh_convex_contact.cpp
 )
 target_include_directories(bondsim_geometry_collision PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bondsim_geometry_collision PUBLIC bondsim_geometry fcl Eigen3::Eigen)

@@ -17,31 +17,24 @@ namespace {
 using Eigen::Vector3d;
 
 // The directions a shape contributes to the separating-axis set, in its own frame.
-// A face normal, outward; `two_sided` when the opposite direction is a face's too (a
-// box, a cylinder's caps, a flat polygon), else A's support there may be a vertex (a
-// cone's apex) and the candidate is no face's (the witness points depend on it).
-struct FaceAxis {
-  Vector3d n;
-  bool two_sided;
-};
 struct Axes {
-  std::vector<FaceAxis> faces;  // face normals (both signs are tried)
+  std::vector<Vector3d> faces;  // face normals (one sign; both are tried)
   std::vector<Vector3d> edges;  // edge directions
 };
 
 void add_axes(const BoxShape&, Axes& out) {
   for (int i = 0; i < 3; ++i) {
-    out.faces.push_back({Vector3d::Unit(i), true});
+    out.faces.push_back(Vector3d::Unit(i));
     out.edges.push_back(Vector3d::Unit(i));
   }
 }
 void add_axes(const SphereShape&, Axes&) {}
 void add_axes(const CylinderShape&, Axes& out) {
-  out.faces.push_back({Vector3d::UnitZ(), true});
+  out.faces.push_back(Vector3d::UnitZ());
   out.edges.push_back(Vector3d::UnitZ());
 }
 void add_axes(const ConeShape&, Axes& out) {
-  out.faces.push_back({-Vector3d::UnitZ(), false});  // the base; +z is the apex
+  out.faces.push_back(Vector3d::UnitZ());
   out.edges.push_back(Vector3d::UnitZ());
 }
 void add_axes(const ConvexShape& c, Axes& out) {
@@ -60,16 +53,7 @@ void add_axes(const ConvexShape& c, Axes& out) {
       for (const auto& known : out.edges) parallel = parallel || u.cross(known).norm() < 1e-12;
       if (!parallel) out.edges.push_back(u);
     }
-    if (!(n.norm() > 0)) continue;
-    n.normalize();
-    // Flat (every vertex in the face's plane, a triangle of a mesh): both sides are faces.
-    const Vector3d& origin = c.vertices[static_cast<std::size_t>(face[0])];
-    double off_plane = 0, size = 0;
-    for (const auto& v : c.vertices) {
-      off_plane = std::max(off_plane, std::abs(n.dot(v - origin)));
-      size = std::max(size, (v - origin).norm());
-    }
-    out.faces.push_back({n, off_plane <= 64 * std::numeric_limits<double>::epsilon() * size});
+    if (n.norm() > 0) out.faces.push_back(n.normalized());
   }
 }
 void add_axes(const MeshShape&, Axes&) {
@@ -79,7 +63,7 @@ void add_axes(const MeshShape&, Axes&) {
 Axes axes_in(const ShapeGeometry& g, const Eigen::Matrix3d& rotation) {
   Axes local;
   std::visit([&](const auto& s) { add_axes(s, local); }, g);
-  for (auto& f : local.faces) f.n = rotation * f.n;
+  for (auto& v : local.faces) v = rotation * v;
   for (auto& v : local.edges) v = rotation * v;
   return local;
 }
@@ -398,37 +382,32 @@ ContactPoint convex_contact(const ShapeGeometry& a, const Eigen::Isometry3d& pos
   const Axes axes_b = axes_in(b, pose_b.linear());
 
   std::array<Candidate, kRefined> best;  // the least f first
-  auto consider = [&](const Vector3d& axis, Origin origin, bool two_sided) {
+  auto consider = [&](const Vector3d& axis, Origin origin) {
     for (const double sign : {1.0, -1.0}) {
-      const Candidate c = overlap.at(sign * axis, sign > 0 || two_sided ? origin : Origin::other);
+      const Candidate c = overlap.at(sign * axis, origin);
       if (!(c.f < best.back().f)) continue;
-      // The same direction twice (a face normal and the centre line; a cone's apex
-      // direction and the face of the other shape): kept once, as a face's if either is.
-      bool repeated = false;
-      for (auto& kept : best) {
-        if (!(std::isfinite(kept.f) && (kept.n - c.n).norm() < 1e-12)) continue;
-        repeated = true;
-        if (kept.origin == Origin::other) kept.origin = c.origin;
-      }
+      bool repeated = false;  // the same direction twice (a face normal and the centre line)
+      for (const auto& kept : best)
+        repeated = repeated || (std::isfinite(kept.f) && (kept.n - c.n).norm() < 1e-12);
       if (repeated) continue;
       std::size_t i = best.size() - 1;
       for (; i > 0 && c.f < best[i - 1].f; --i) best[i] = best[i - 1];
       best[i] = c;
     }
   };
-  for (const auto& f : axes_a.faces) consider(f.n, Origin::face_of_a, f.two_sided);
-  for (const auto& f : axes_b.faces) consider(f.n, Origin::face_of_b, f.two_sided);
+  for (const auto& n : axes_a.faces) consider(n, Origin::face_of_a);
+  for (const auto& n : axes_b.faces) consider(n, Origin::face_of_b);
   for (const auto& ea : axes_a.edges)
     for (const auto& eb : axes_b.edges) {
       const Vector3d n = ea.cross(eb);
       const double len = n.norm();
-      if (len > 1e-9) consider(n / len, Origin::other, true);
+      if (len > 1e-9) consider(n / len, Origin::other);
     }
-  if (hint.norm() > 0) consider(hint.normalized(), Origin::other, true);
+  if (hint.norm() > 0) consider(hint.normalized(), Origin::other);
   const Vector3d centres = pose_b.translation() - pose_a.translation();
-  if (centres.norm() > 0) consider(centres.normalized(), Origin::other, true);
+  if (centres.norm() > 0) consider(centres.normalized(), Origin::other);
   if (best.front().f == std::numeric_limits<double>::infinity())
-    consider(Vector3d::UnitZ(), Origin::other, true);  // two spheres at one centre
+    consider(Vector3d::UnitZ(), Origin::other);  // two spheres at one centre
 
   // A refined direction replaces the best candidate only when it is lower by more than
   // rounding: where the minimum is flat along an arc (a rim on the edge of a face, the

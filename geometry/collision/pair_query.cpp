@@ -10,7 +10,6 @@
 #include "geometry/collision/convex_penetration.h"
 #include "geometry/collision/manifold.h"
 #include "geometry/collision/mesh_box_contact.h"
-#include "geometry/collision/mesh_convex_contact.h"
 
 namespace bondsim::geometry {
 
@@ -20,6 +19,12 @@ namespace {
 // collecting at this count); the manifold keeps four of them.
 constexpr std::size_t kMaxContacts = 100000;
 
+// How far below GJK's distance the support-function gap may be and still be taken as
+// the same minimum (script units, mm): GJK (tolerance kDistanceTolerance) was measured
+// 8.8e-9 mm off on the pendulum apart, but 2.2e-6 mm off within 1e-6 mm of touching (a
+// tilted cylinder on a box); another basin's gap differs by far more.
+constexpr double kPolishAgreement = 1e-4;
+
 struct ShapePairResult {
   double distance = std::numeric_limits<double>::infinity();
   ContactPoint nearest;                 // when distance > 0
@@ -27,11 +32,13 @@ struct ShapePairResult {
 };
 
 // The frame the FCL call is made in.  FCL 0.7's generic GJK/EPA contact returns its
-// normal in the first shape's local frame: calling in the frame of the first primitive
-// makes that frame the call's own, and the results are mapped back to the root frame
-// afterwards.  Two meshes are called in the root frame (FCL maps their results there).
-Eigen::Isometry3d call_frame(const FclShape& a, const Eigen::Isometry3d& ta) {
+// normal in the first shape's local frame, and its shape-triangle contact in the
+// shape's: calling in the frame of the (first) primitive makes those frames the call's
+// own, and the results are mapped back to the root frame afterwards.
+Eigen::Isometry3d call_frame(const FclShape& a, const Eigen::Isometry3d& ta, const FclShape& b,
+                             const Eigen::Isometry3d& tb) {
   if (!a.is_mesh) return ta;
+  if (!b.is_mesh) return tb;
   return Eigen::Isometry3d::Identity();
 }
 
@@ -57,11 +64,15 @@ bool closed_form_collide(const FclShape& a, const FclShape& b) {
 //   primitive-primitive: normal from o1 to o2; depth > 0 for the closed-form pairs
 //     (box-box, sphere-box, ...), < 0 for the generic EPA; position midway between the
 //     two surfaces;
+//   mesh-primitive, either order: normal from the primitive towards the mesh, depth < 0,
+//     position midway;
 //   mesh-mesh: normal from o1 to o2, depth > 0, position a corner of the triangles'
 //     intersection, taken as midway (so the witness points are within depth/2 along
 //     the normal of the surfaces).
-ContactPoint from_fcl_contact(const fcl::Contactd& c, const Eigen::Isometry3d& frame) {
+ContactPoint from_fcl_contact(const fcl::Contactd& c, const FclShape& a, const FclShape& b,
+                              const Eigen::Isometry3d& frame) {
   Eigen::Vector3d n = frame.linear() * c.normal;
+  if (a.is_mesh && !b.is_mesh) n = -n;
   const double norm = n.norm();
   if (norm > 0) n /= norm;
   const double depth = std::abs(c.penetration_depth);
@@ -78,44 +89,33 @@ ShapePairResult query_shapes(const FclShape& a, const Eigen::Isometry3d& pose_a,
                              const Eigen::Isometry3d& pose_b) {
   const Eigen::Isometry3d ta = pose_a * a.local;
   const Eigen::Isometry3d tb = pose_b * b.local;
-  const Eigen::Isometry3d frame = call_frame(a, ta);
+  const Eigen::Isometry3d frame = call_frame(a, ta, b, tb);
   const Eigen::Isometry3d inv = frame.inverse();
   const fcl::Transform3d fa(inv * ta);
   const fcl::Transform3d fb(inv * tb);
 
   ShapePairResult r;
-  // A mesh against a primitive: against a box, the intersecting triangles first, exact
-  // (mesh_box_contact.h); none, the distance proven by a face of the box when it can be.
-  // Otherwise FCL picks the triangles and the support functions answer for each
-  // (mesh_convex_contact.h): FCL's mesh-shape distance mixes frames and gives no depth.
+  // A mesh against a box: the intersecting triangles first, exact (mesh_box_contact.h);
+  // none, the distance proven by a face of the box when it can be; FCL's distance only
+  // when neither answers (it gives no depth for a mesh).
   if (a.is_mesh != b.is_mesh) {
     const FclShape& mesh = a.is_mesh ? a : b;
     const FclShape& other = a.is_mesh ? b : a;
-    const Eigen::Isometry3d& mesh_pose = a.is_mesh ? ta : tb;
-    const Eigen::Isometry3d& other_pose = a.is_mesh ? tb : ta;
     const auto* box = std::get_if<BoxShape>(&other.exact);
     const auto* bvh = dynamic_cast<const fcl::BVHModel<fcl::OBBRSSd>*>(mesh.geometry.get());
-    if (!bvh) throw std::logic_error(mesh.source + ": a mesh FCL does not hold as an OBBRSS hierarchy");
-    if (box) {
-      r.contacts = mesh_box_contacts(*bvh, mesh_pose, box->size, other_pose, a.is_mesh, true);
+    if (box && bvh) {
+      r.contacts = mesh_box_contacts(*bvh, a.is_mesh ? ta : tb, box->size, a.is_mesh ? tb : ta, a.is_mesh, true);
       if (!r.contacts.empty()) {
         r.distance = r.contacts.front().distance;
         for (const auto& c : r.contacts) r.distance = std::min(r.distance, c.distance);
         return r;
       }
-      if (mesh_box_distance_by_face(*bvh, mesh_pose, box->size, other_pose, a.is_mesh, r.nearest)) {
+      if (mesh_box_distance_by_face(*bvh, a.is_mesh ? ta : tb, box->size, a.is_mesh ? tb : ta, a.is_mesh,
+                                    r.nearest)) {
         r.distance = r.nearest.distance;
         return r;
       }
     }
-    if (mesh_convex_contact(*bvh, mesh_pose, *other.geometry, other.exact, other_pose, a.is_mesh,
-                            box != nullptr, r.contacts, r.nearest)) {
-      r.distance = r.contacts.front().distance;
-      for (const auto& c : r.contacts) r.distance = std::min(r.distance, c.distance);
-    } else {
-      r.distance = r.nearest.distance;
-    }
-    return r;
   }
   const bool by_support = !a.is_mesh && !b.is_mesh && !closed_form_collide(a, b);
   if (by_support) {
@@ -166,7 +166,7 @@ ShapePairResult query_shapes(const FclShape& a, const Eigen::Isometry3d& pose_a,
   fcl::CollisionResultd cres;
   fcl::collide(a.geometry.get(), fa, b.geometry.get(), fb, creq, cres);
   for (std::size_t i = 0; i < cres.numContacts(); ++i)
-    r.contacts.push_back(from_fcl_contact(cres.getContact(i), frame));
+    r.contacts.push_back(from_fcl_contact(cres.getContact(i), a, b, frame));
   if (r.contacts.empty()) {
     // Touching with no overlap to report: one point at distance 0, the normal from A's
     // shape centre towards B's (the surfaces meet, their nearest points coincide).

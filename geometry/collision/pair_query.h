@@ -6,13 +6,11 @@
 // Every shape of A is queried against every shape of B:
 //   - a mesh against a box: the mesh's triangles that meet the box, each with its exact
 //     depth (mesh_box_contact.h); none, the distance proven by a face of the box when it
-//     can be; else as against the other primitives:
-//   - a mesh against a primitive: FCL picks the triangles that meet it (or the nearest),
-//     the support functions give each one's exact contact (mesh_convex_contact.h);
+//     can be; else as below;
 //   - separated (FCL distance > 0): the nearest points, normal along them;
 //   - the primitive pairs FCL solves in closed form (box-box, sphere-box, sphere-sphere,
 //     sphere-cylinder), penetrating or touching (FCL distance <= 0): FCL collide with
-//     contacts, each point's distance = -depth; two meshes likewise (FCL's mesh distance
+//     contacts, each point's distance = -depth; meshes likewise (FCL's mesh distance
 //     gives -1 or 0 there, with no depth);
 //   - every other primitive pair (a cylinder, cone or convex shape against a box,
 //     cylinder, cone or convex), on both sides of touching: one point from the support
@@ -43,12 +41,6 @@ namespace bondsim::geometry {
 // poses 1e-4 to 10 mm apart, FCL's default libccd solver was 1.2e-6 mm off (at
 // tolerance 1e-6 or 1e-9) and GST_INDEP 2.2e-11 mm.
 constexpr double kDistanceTolerance = 1e-9;
-
-// How far below GJK's distance the support-function gap may be and still be taken as
-// the same minimum (script units, mm): GJK (tolerance kDistanceTolerance) was measured
-// 8.8e-9 mm off on the pendulum apart, but 2.2e-6 mm off within 1e-6 mm of touching (a
-// tilted cylinder on a box); another basin's gap differs by far more.
-constexpr double kPolishAgreement = 1e-4;
 
 // Throws std::invalid_argument when either side has no shapes.
 std::vector<ContactPoint> query_contacts(const std::vector<FclShape>& a,

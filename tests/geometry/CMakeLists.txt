@@ -16,7 +16,7 @@ gtest_discover_tests(test_mesh_mass_properties DISCOVERY_TIMEOUT 60)
 # The contact queries on FCL (bondsim_geometry_collision) against hand geometry, and
 # the manifold reduction.
 add_executable(test_contact_geometry test_contact_pairs.cpp test_contact_manifold.cpp test_contact_bounds.cpp
-  test_convex_penetration.cpp test_contact_mesh_primitive.cpp)
+  test_convex_penetration.cpp)
 target_include_directories(test_contact_geometry PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_contact_geometry PRIVATE bondsim_geometry_collision GTest::gtest_main)
 bondsim_defaults(test_contact_geometry)
