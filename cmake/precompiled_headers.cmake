@@ -55,13 +55,14 @@ if(BONDSIM_PCH)
     endforeach()
     # With the header in front, GCC 12 at -O3 inlines std::string's operator+ in test
     # bodies differently and reports overflows inside libstdc++ that cannot happen
-    # (GCC bugs 105651, 106199: `"q" + std::to_string(i) + "_rad"`).  Off for the test
-    # executables only; the libraries and programs keep both warnings.
+    # (GCC bugs 105651, 106199: `"q" + std::to_string(i) + "_rad"`; under -fsanitize=thread
+    # at -O1 the same inlining reports an overread in `std::string(DIR) + "/" + name`).  Off
+    # for the test executables only; the libraries and programs keep these warnings.
     bondsim_targets_below(${PROJECT_SOURCE_DIR}/tests test_targets)
     foreach(t IN LISTS test_targets)
       get_target_property(pch_from ${t} PRECOMPILE_HEADERS_REUSE_FROM)
       if(pch_from STREQUAL "bondsim_test_pch")
-        target_compile_options(${t} PRIVATE -Wno-stringop-overflow -Wno-array-bounds)
+        target_compile_options(${t} PRIVATE -Wno-stringop-overflow -Wno-stringop-overread -Wno-array-bounds)
       endif()
     endforeach()
   endif()
