@@ -19,6 +19,18 @@ using test::SystemBuilder;
 
 namespace {
 
+// The builder's system exchanging every 0.25 s: it sends unknown 0 as x_m and receives
+// input 0.
+dae::System exchanging_x(SystemBuilder& b) {
+  dae::System sys = b.take();
+  dae::IpcSpec ipc;
+  ipc.sends.push_back({"x_m", sys.pool.var(0)});
+  ipc.receives = {0};
+  ipc.interval = 0.25;
+  sys.ipc = ipc;
+  return sys;
+}
+
 // Sets the input to the exchange count (0, 1, 2, ...) and records what it was sent.
 class Staircase : public solve::InputExchange {
  public:
@@ -39,13 +51,7 @@ dae::System integrator_of_input() {
   b.eq(b.der(x), u);
   b.output("x_m", x);
   b.output("u_mps", u);
-  dae::System sys = b.take();
-  dae::IpcSpec ipc;
-  ipc.sends.push_back({"x_m", sys.pool.var(0)});
-  ipc.receives = {0};
-  ipc.interval = 0.25;
-  sys.ipc = ipc;
-  return sys;
+  return exchanging_x(b);
 }
 
 }  // namespace
@@ -149,13 +155,7 @@ TEST(Exchange, RowsAtAnExchangeThatMovesARelationAcrossShowTheRestartedPoint) {
   b.eq(b.der(x), f);
   b.eq(f, b.select(b.bin(dae::Op::Gt, b.sub(u, x), b.c(0.0)), b.sub(u, x), b.c(0.0)));
   b.output("f_m", f);
-  dae::System sys = b.take();
-  dae::IpcSpec ipc;
-  ipc.sends.push_back({"x_m", sys.pool.var(0)});
-  ipc.receives = {0};
-  ipc.interval = 0.25;
-  sys.ipc = ipc;
-  const dae::CompiledDae model(dae::analyse(std::move(sys)));
+  const dae::CompiledDae model(dae::analyse(exchanging_x(b)));
   solve::SolverOptions opt;
   opt.t_end = 1.0;
   opt.output_interval = 0.125;
