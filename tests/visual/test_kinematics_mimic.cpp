@@ -14,14 +14,14 @@
 #include "visual/scene/kinematics.h"
 #include "visual/script/build_scene.h"
 #include "visual/script/parser.h"
+#include "tests/visual/hand_transforms.h"
 
 namespace bv = bondsim::visual;
 using Eigen::Matrix4d;
 using Eigen::Vector3d;
+using namespace bondsim::testing;
 
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 bv::Scene build(const std::string& text) {
   bv::BuildOptions options;
@@ -38,25 +38,6 @@ std::string error_of(const std::string& text) {
   return "(no error)";
 }
 
-Matrix4d translation(double x, double y, double z) {
-  Matrix4d m = Matrix4d::Identity();
-  m(0, 3) = x;
-  m(1, 3) = y;
-  m(2, 3) = z;
-  return m;
-}
-Matrix4d rot_x(double a) {
-  Matrix4d m = Matrix4d::Identity();
-  m(1, 1) = std::cos(a), m(1, 2) = -std::sin(a);
-  m(2, 1) = std::sin(a), m(2, 2) = std::cos(a);
-  return m;
-}
-Matrix4d rot_z(double a) {
-  Matrix4d m = Matrix4d::Identity();
-  m(0, 0) = std::cos(a), m(0, 1) = -std::sin(a);
-  m(1, 0) = std::sin(a), m(1, 1) = std::cos(a);
-  return m;
-}
 
 // A gripper: joint 3 mirrors joint 2, joint 5 follows joint 4 at half rate from 10 deg,
 // joint 6 (on the base) turns at twice joint 1's rate, joint 7 slides 3 mm per degree

@@ -13,14 +13,14 @@
 #include "visual/scene/kinematics.h"
 #include "visual/script/build_scene.h"
 #include "visual/script/parser.h"
+#include "tests/visual/hand_transforms.h"
 
 namespace bv = bondsim::visual;
 using Eigen::Matrix4d;
 using Eigen::Vector3d;
+using namespace bondsim::testing;
 
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 bv::Scene build(const std::string& text) {
   bv::BuildOptions options;
@@ -28,36 +28,6 @@ bv::Scene build(const std::string& text) {
   return bv::build_scene(bv::parse_script_text(text, "tree.scn"), options);
 }
 
-Matrix4d translation(double x, double y, double z) {
-  Matrix4d m = Matrix4d::Identity();
-  m(0, 3) = x;
-  m(1, 3) = y;
-  m(2, 3) = z;
-  return m;
-}
-
-// Right-handed rotations by angle a (rad) about the coordinate axes, written out.
-Matrix4d rot_x(double a) {
-  Matrix4d m = Matrix4d::Identity();
-  m(1, 1) = std::cos(a), m(1, 2) = -std::sin(a);
-  m(2, 1) = std::sin(a), m(2, 2) = std::cos(a);
-  return m;
-}
-Matrix4d rot_y(double a) {
-  Matrix4d m = Matrix4d::Identity();
-  m(0, 0) = std::cos(a), m(0, 2) = std::sin(a);
-  m(2, 0) = -std::sin(a), m(2, 2) = std::cos(a);
-  return m;
-}
-Matrix4d rot_z(double a) {
-  Matrix4d m = Matrix4d::Identity();
-  m(0, 0) = std::cos(a), m(0, 1) = -std::sin(a);
-  m(1, 0) = std::sin(a), m(1, 1) = std::cos(a);
-  return m;
-}
-Matrix4d euler(double a, double b, double c) {  // ZYZ, degrees, as the scripts' `euler`
-  return rot_z(a * kDeg) * rot_y(b * kDeg) * rot_z(c * kDeg);
-}
 
 // Joints 2 and 3 both hang on body 1, joint 4 on 3, joint 5 on the base, joint 6 on 2.
 const char* const kTree = R"(
